@@ -1,0 +1,11 @@
+# dsloc_core: the localization library (no Box2D, no GL, no file formats, no clock).
+add_library(dsloc_core STATIC)
+target_sources(dsloc_core PRIVATE
+  occupancy_grid.cc
+  random.cc
+)
+target_include_directories(dsloc_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
+                      PRIVATE dsloc_warnings)
+
+add_subdirectory(io)

@@ -1,0 +1,7 @@
+# dsloc_core_io: file formats (strict YAML reading, ROS map_server maps, CARMEN logs, feature maps).
+add_library(dsloc_core_io STATIC)
+target_sources(dsloc_core_io PRIVATE
+  yaml_map.cc
+)
+target_link_libraries(dsloc_core_io PUBLIC dsloc_core yaml-cpp opencv_imgcodecs ZLIB::ZLIB
+                      PRIVATE dsloc_warnings)

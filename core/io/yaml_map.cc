@@ -1,0 +1,262 @@
+// Strict reader for one YAML mapping: typed, range-checked getters and rejection of unknown keys.
+// Source: yaml-cpp 0.7 node API; dsloc input rules.
+#include "core/io/yaml_map.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace dsloc {
+namespace {
+
+std::string Mark(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return "";
+  return std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+}
+
+std::string Show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string Range::Describe() const {
+  const double big = std::numeric_limits<double>::max();
+  if (lo == -big && hi == big) return "a finite number";
+  if (hi == big) return std::string("a finite number ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
+  return "a number in " + std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
+         FormatNumber(hi) + "]";
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) {
+    throw InputError(file_ + ":" + Mark(node_) + (path_.empty() ? "top level" : path_) +
+                     ": expected a mapping of keys, got " + Show(node_));
+  }
+}
+
+YamlMap YamlMap::LoadFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(file + ": empty file, expected a YAML mapping");
+  return YamlMap(root, file, "");
+}
+
+std::string YamlMap::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string YamlMap::Where(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  return file_ + ":" + Mark(n ? n : node_) + KeyPath(key);
+}
+
+void YamlMap::Fail(const std::string& key, const std::string& expected) const {
+  const YAML::Node n = node_[key];
+  throw InputError(Where(key) + ": expected " + expected + ", got " + (n ? Show(n) : "nothing"));
+}
+
+bool YamlMap::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node YamlMap::Get(const std::string& key) {
+  used_.insert(key);
+  const YAML::Node n = node_[key];
+  if (!n) throw InputError(file_ + ":" + Mark(node_) + KeyPath(key) + ": required key is missing");
+  return n;
+}
+
+double YamlMap::ToNumber(const YAML::Node& n, const std::string& key, Range r) const {
+  double v = 0.0;
+  bool ok = n.IsScalar();
+  if (ok) {
+    const std::string& s = n.Scalar();
+    std::size_t used = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    ok = ok && used == s.size();
+  }
+  if (!ok || !std::isfinite(v) || !r.Contains(v)) {
+    throw InputError(file_ + ":" + Mark(n) + KeyPath(key) + ": expected " + r.Describe() +
+                     ", got " + Show(n));
+  }
+  return v;
+}
+
+double YamlMap::Number(const std::string& key, Range r) { return ToNumber(Get(key), key, r); }
+
+double YamlMap::NumberOr(const std::string& key, double fallback, Range r) {
+  used_.insert(key);
+  return Has(key) ? Number(key, r) : fallback;
+}
+
+std::int64_t YamlMap::Integer(const std::string& key, std::int64_t lo, std::int64_t hi) {
+  const YAML::Node n = Get(key);
+  std::int64_t v = 0;
+  bool ok = n.IsScalar();
+  if (ok) {
+    const std::string& s = n.Scalar();
+    std::size_t used = 0;
+    try {
+      v = std::stoll(s, &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    ok = ok && used == s.size() && v >= lo && v <= hi;
+  }
+  if (!ok) {
+    throw InputError(Where(key) + ": expected an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got " + Show(n));
+  }
+  return v;
+}
+
+std::int64_t YamlMap::IntegerOr(const std::string& key, std::int64_t fallback, std::int64_t lo,
+                                std::int64_t hi) {
+  used_.insert(key);
+  return Has(key) ? Integer(key, lo, hi) : fallback;
+}
+
+std::uint64_t YamlMap::Seed(const std::string& key, std::uint64_t fallback) {
+  used_.insert(key);
+  if (!Has(key)) return fallback;
+  const YAML::Node n = Get(key);
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  std::size_t used = 0;
+  std::uint64_t v = 0;
+  bool ok = !s.empty() && s[0] != '-';
+  if (ok) {
+    try {
+      v = std::stoull(s, &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || used != s.size()) Fail(key, "an unsigned 64-bit integer seed");
+  return v;
+}
+
+bool YamlMap::BoolOr(const std::string& key, bool fallback) {
+  used_.insert(key);
+  if (!Has(key)) return fallback;
+  const YAML::Node n = Get(key);
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  Fail(key, "true or false");
+}
+
+std::string YamlMap::String(const std::string& key) {
+  const YAML::Node n = Get(key);
+  if (!n.IsScalar() || n.Scalar().empty()) Fail(key, "a non-empty string");
+  return n.Scalar();
+}
+
+std::string YamlMap::StringOr(const std::string& key, const std::string& fallback) {
+  used_.insert(key);
+  return Has(key) ? String(key) : fallback;
+}
+
+std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& allowed,
+                            const std::string& fallback) {
+  const std::string v = StringOr(key, fallback);
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  Fail(key, "one of {" + list + "}");
+}
+
+std::vector<double> YamlMap::Numbers(const std::string& key, std::size_t n, Range r) {
+  const YAML::Node node = Get(key);
+  if (!node.IsSequence() || node.size() != n) {
+    Fail(key, "a list of " + std::to_string(n) + " numbers");
+  }
+  std::vector<double> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(ToNumber(node[i], key + "[" + std::to_string(i) + "]", r));
+  }
+  return out;
+}
+
+Vec2 YamlMap::Point(const std::string& key, Range r) {
+  const auto v = Numbers(key, 2, r);
+  return {v[0], v[1]};
+}
+
+std::vector<Vec2> YamlMap::Points(const std::string& key, std::size_t min_count) {
+  const YAML::Node node = Get(key);
+  if (!node.IsSequence() || node.size() < min_count) {
+    Fail(key, "a list of at least " + std::to_string(min_count) + " points [x, y]");
+  }
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    const YAML::Node p = node[i];
+    if (!p.IsSequence() || p.size() != 2) {
+      throw InputError(file_ + ":" + Mark(p) + KeyPath(k) + ": expected a point [x, y], got " +
+                       Show(p));
+    }
+    out.push_back({ToNumber(p[0], k, Range::Any()), ToNumber(p[1], k, Range::Any())});
+  }
+  return out;
+}
+
+YamlMap YamlMap::Map(const std::string& key) { return YamlMap(Get(key), file_, KeyPath(key)); }
+
+std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
+  used_.insert(key);
+  if (!Has(key)) return {};
+  const YAML::Node n = Get(key);
+  if (!n.IsSequence()) Fail(key, "a list of mappings");
+  std::vector<YamlMap> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.emplace_back(n[i], file_, KeyPath(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void YamlMap::Finish() const {
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (used_.count(k) == 0) {
+      std::string known;
+      for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+      throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) + ": unknown key (known keys: " +
+                       known + ")");
+    }
+  }
+}
+
+std::string ResolveBeside(const std::string& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace dsloc

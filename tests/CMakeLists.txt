@@ -1,0 +1,20 @@
+# Unit and integration tests; the tree mirrors the sources (tests/core/... tests core/...).
+# dsloc_add_test(NAME SOURCES ... LIBS ...) makes one GoogleTest program registered with CTest.
+function(dsloc_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+                        dsloc_warnings)
+  target_compile_definitions(${name} PRIVATE
+    DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DSLOC_DATASETS_DIR="${DSLOC_DATASETS_DIR}"
+    DSLOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(robots)
+add_subdirectory(sim)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
