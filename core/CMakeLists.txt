@@ -8,4 +8,5 @@ target_include_directories(dsloc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
                       PRIVATE dsloc_warnings)
 
+add_subdirectory(petri)
 add_subdirectory(io)

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpugixml-dev
 )
 
 missing=()

@@ -2,8 +2,11 @@
 add_library(dsloc_core_io STATIC)
 target_sources(dsloc_core_io PRIVATE
   map_server.cc
+  petri_net_dot.cc
+  petri_net_pnml.cc
+  petri_net_yaml.cc
   pgm_image.cc
   yaml_map.cc
 )
 target_link_libraries(dsloc_core_io PUBLIC dsloc_core yaml-cpp opencv_imgcodecs ZLIB::ZLIB
-                      PRIVATE dsloc_warnings)
+                      PRIVATE pugixml::pugixml dsloc_warnings)
