@@ -1,1 +1,14 @@
-# sim layer
+# dsloc_sim: the Box2D world, robots' bodies and sensors, pedestrians, run loop and trace.
+add_library(dsloc_sim STATIC)
+target_sources(dsloc_sim PRIVATE
+  crowd.cc
+  lrf.cc
+  physics_world.cc
+  robot_body.cc
+  simulation.cc
+  social_force.cc
+  trace.cc
+  world_yaml.cc
+)
+target_link_libraries(dsloc_sim PUBLIC dsloc_robots dsloc_core_io box2d::box2d
+                      PRIVATE dsloc_warnings)

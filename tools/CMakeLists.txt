@@ -1,4 +1,13 @@
 # tools/: the dsloc command-line program and the benchmarks.
+add_executable(dsloc)
+target_sources(dsloc PRIVATE
+  cli_common.cc
+  cmd_sim.cc
+  main.cc
+)
+target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dsloc PRIVATE dsloc_scenarios CLI11::CLI11 dsloc_warnings)
+
 if(DSLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

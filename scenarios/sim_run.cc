@@ -1,0 +1,39 @@
+// Runs the simulation part of a scenario headless.
+// Source: dsloc `sim` command.
+#include "scenarios/sim_run.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/trace.h"
+
+namespace dsloc {
+
+SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink) {
+  Simulation sim(scenario.config);
+  SimRunSummary out;
+  TraceHash hash;
+  const auto total_ticks =
+      static_cast<std::int64_t>(std::llround(scenario.duration * sim.physics_hz()));
+  const auto& lasers = scenario.config.robot.lasers;
+  while (sim.tick() < total_ticks) {
+    sim.Command(scenario.motion.At(sim.time()));
+    for (const ScanEvent& e : sim.Step()) {
+      const int people = sim.crowd().ActiveCount();
+      hash.Add(e, people);
+      ++out.scans;
+      out.pedestrian_hits += e.scan.stats.pedestrian_hits;
+      if (sink) sink(TraceLine(e, lasers[static_cast<std::size_t>(e.laser)].name, sim.time(), people));
+    }
+    out.max_pedestrians = std::max(out.max_pedestrians, sim.crowd().ActiveCount());
+  }
+  out.ticks = sim.tick();
+  out.sim_seconds = sim.time();
+  out.trace_hash = hash.Digest();
+  out.final_true = sim.robot().TruePose();
+  out.final_odometry = sim.robot().OdometryPose();
+  out.odometry_error = Distance(out.final_true, out.final_odometry);
+  return out;
+}
+
+}  // namespace dsloc

@@ -1,0 +1,53 @@
+// A simulated laser range finder: ray casts, Gaussian noise, dropouts, LaserScan semantics.
+// Source: REP-117 (+inf for no return within range_max).
+#include "sim/lrf.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dsloc {
+
+Lrf::Lrf(const LaserMount& mount, Rng rng) : mount_(mount), rng_(rng) {}
+
+SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self) {
+  SimulatedScan out;
+  LaserScan& s = out.scan;
+  const bool full_circle = mount_.fov >= 2.0 * 3.14159265358979323846 - 1e-9;
+  s.angle_min = -mount_.fov / 2.0;
+  s.angle_increment = mount_.beams > 1 ? mount_.fov / (full_circle ? mount_.beams
+                                                                    : mount_.beams - 1)
+                                       : 0.0;
+  s.range_min = mount_.range_min;
+  s.range_max = mount_.range_max;
+  s.ranges.resize(static_cast<std::size_t>(mount_.beams));
+  const Pose2 laser = base * mount_.pose;
+  ScanStats& st = out.stats;
+  st.beams = mount_.beams;
+  double sum = 0.0, min_r = kNoReturn;
+  for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+    const double angle = laser.theta + s.BeamAngle(i);
+    const RayHit hit = world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height,
+                                     self);
+    // Noise and dropout draws happen for every beam so the stream stays aligned across scenes.
+    const double noise = rng_.Normal(0.0, 1.0) * mount_.noise_sd;
+    const bool dropped = rng_.Uniform() < mount_.dropout;
+    double r = kNoReturn;
+    if (std::isfinite(hit.range) && !dropped) {
+      if (hit.kind == BodyKind::kPedestrian) ++st.pedestrian_hits;
+      if (hit.kind == BodyKind::kRobot) ++st.robot_hits;
+      r = std::max(hit.range + noise, s.range_min);
+      if (r > s.range_max) r = kNoReturn;
+    }
+    s.ranges[i] = r;
+    if (std::isfinite(r)) {
+      ++st.returns;
+      sum += r;
+      min_r = std::min(min_r, r);
+    }
+  }
+  st.min_range = min_r;
+  st.mean_range = st.returns > 0 ? sum / st.returns : 0.0;
+  return out;
+}
+
+}  // namespace dsloc

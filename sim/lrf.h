@@ -1,0 +1,40 @@
+// A simulated laser range finder (SICK LMS200-like): height-aware Box2D ray casts with Gaussian
+// range noise and dropouts, reported with LaserScan semantics. Source: SICK LMS200 data sheet.
+#pragma once
+
+#include <box2d/box2d.h>
+
+#include "core/laser_scan.h"
+#include "core/random.h"
+#include "robots/robot_description.h"
+#include "sim/physics_world.h"
+
+namespace dsloc {
+
+struct ScanStats {
+  int beams = 0;
+  int returns = 0;            // finite readings
+  int pedestrian_hits = 0;    // beams whose true hit is a pedestrian (ground truth, for tests)
+  int robot_hits = 0;
+  double min_range = 0.0;     // of finite readings; +inf when none
+  double mean_range = 0.0;    // of finite readings; 0 when none
+};
+
+struct SimulatedScan {
+  LaserScan scan;
+  ScanStats stats;
+};
+
+class Lrf {
+ public:
+  Lrf(const LaserMount& mount, Rng rng);
+  const LaserMount& mount() const { return mount_; }
+  // Scans from the laser mounted on a robot at `base` (map frame), ignoring the robot's own body.
+  SimulatedScan Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self);
+
+ private:
+  LaserMount mount_;
+  Rng rng_;
+};
+
+}  // namespace dsloc

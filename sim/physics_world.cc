@@ -1,0 +1,352 @@
+// The Box2D 2.4 world: static geometry, dynamic bodies, laser ray casts, obstacle queries.
+// Source: Box2D 2.4 API (b2World::RayCast, QueryAABB, b2Shape::ComputeDistance-free geometry).
+#include "sim/physics_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+namespace dsloc {
+namespace {
+
+b2Vec2 B2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+Vec2 V(b2Vec2 v) { return {v.x, v.y}; }
+
+Vec2 ClosestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = Dot(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(Dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+// Nearest point of a fixture's outline to p (world frame), and whether p lies inside.
+ObstaclePoint NearestOnFixture(const b2Fixture* f, Vec2 p) {
+  const b2Transform& xf = f->GetBody()->GetTransform();
+  const b2Shape* s = f->GetShape();
+  ObstaclePoint best{p, std::numeric_limits<double>::infinity()};
+  auto consider = [&](Vec2 q) {
+    const double d = (q - p).Norm();
+    if (d < best.distance) best = {q, d};
+  };
+  switch (s->GetType()) {
+    case b2Shape::e_circle: {
+      const auto* c = static_cast<const b2CircleShape*>(s);
+      const Vec2 centre = V(b2Mul(xf, c->m_p));
+      const Vec2 d = p - centre;
+      const double n = d.Norm();
+      const Vec2 dir = n > 1e-12 ? (1.0 / n) * d : Vec2{1.0, 0.0};
+      best = {centre + c->m_radius * dir, std::max(0.0, n - c->m_radius)};
+      break;
+    }
+    case b2Shape::e_polygon: {
+      const auto* poly = static_cast<const b2PolygonShape*>(s);
+      for (int i = 0; i < poly->m_count; ++i) {
+        const Vec2 a = V(b2Mul(xf, poly->m_vertices[i]));
+        const Vec2 b = V(b2Mul(xf, poly->m_vertices[(i + 1) % poly->m_count]));
+        consider(ClosestOnSegment(p, a, b));
+      }
+      if (const_cast<b2Fixture*>(f)->TestPoint(B2(p))) best.distance = 0.0;
+      break;
+    }
+    case b2Shape::e_chain: {
+      const auto* chain = static_cast<const b2ChainShape*>(s);
+      for (int i = 0; i + 1 < chain->m_count; ++i) {
+        consider(ClosestOnSegment(p, V(b2Mul(xf, chain->m_vertices[i])),
+                                  V(b2Mul(xf, chain->m_vertices[i + 1]))));
+      }
+      break;
+    }
+    case b2Shape::e_edge: {
+      const auto* e = static_cast<const b2EdgeShape*>(s);
+      consider(ClosestOnSegment(p, V(b2Mul(xf, e->m_vertex1)), V(b2Mul(xf, e->m_vertex2))));
+      break;
+    }
+    default:
+      break;
+  }
+  return best;
+}
+
+class ClosestVisibleHit : public b2RayCastCallback {
+ public:
+  ClosestVisibleHit(double z, const b2Body* ignore) : z_(z), ignore_(ignore) {}
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (f->GetBody() == ignore_) return -1.0f;
+    const FixtureTag& t = PhysicsWorld::TagOf(f);
+    if (!(z_ < t.height)) return -1.0f;
+    if (fraction < fraction_) {
+      fraction_ = fraction;
+      tag_ = &t;
+    }
+    return fraction;
+  }
+  float fraction_ = 2.0f;
+  const FixtureTag* tag_ = nullptr;
+
+ private:
+  double z_;
+  const b2Body* ignore_;
+};
+
+}  // namespace
+
+const FixtureTag& PhysicsWorld::TagOf(const b2Fixture* f) {
+  return *reinterpret_cast<const FixtureTag*>(const_cast<b2Fixture*>(f)->GetUserData().pointer);
+}
+
+b2FixtureUserData PhysicsWorld::Tag(FixtureTag tag) {
+  tags_.push_back(tag);
+  b2FixtureUserData u;
+  u.pointer = reinterpret_cast<uintptr_t>(&tags_.back());
+  return u;
+}
+
+PhysicsWorld::PhysicsWorld(const WorldDescription& d, const std::optional<OccupancyGrid>& bitmap)
+    : world_(b2Vec2(0.0f, 0.0f)) {
+  b2BodyDef def;
+  def.type = b2_staticBody;
+  ground_ = world_.CreateBody(&def);
+  for (const Wall& w : d.walls) AddWall(w);
+  for (const Box& b : d.boxes) {
+    AddStaticBox(b.center, b.size.x / 2.0, b.size.y / 2.0, b.angle, b.height);
+  }
+  for (const Circle& c : d.circles) {
+    b2CircleShape shape;
+    shape.m_p = B2(c.center);
+    shape.m_radius = static_cast<float>(c.radius);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.userData = Tag({BodyKind::kStatic, -1, c.height});
+    ground_->CreateFixture(&fd);
+  }
+  for (const Polygon& p : d.polygons) {
+    std::vector<b2Vec2> v;
+    for (Vec2 q : p.vertices) v.push_back(B2(q));
+    b2PolygonShape shape;
+    shape.Set(v.data(), static_cast<int32>(v.size()));
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.userData = Tag({BodyKind::kStatic, -1, p.height});
+    ground_->CreateFixture(&fd);
+  }
+  for (const Arc& a : d.arcs) {
+    const double span = a.to - a.from;
+    const int n = std::max(2, static_cast<int>(std::ceil(span * a.radius / 0.15)));
+    for (int i = 0; i < n; ++i) {
+      const double t0 = a.from + span * i / n, t1 = a.from + span * (i + 1) / n;
+      const Vec2 p0 = a.center + a.radius * Vec2{std::cos(t0), std::sin(t0)};
+      const Vec2 p1 = a.center + a.radius * Vec2{std::cos(t1), std::sin(t1)};
+      const Vec2 mid = 0.5 * (p0 + p1);
+      const double len = (p1 - p0).Norm();
+      AddStaticBox(mid, len / 2.0 + a.thickness / 4.0, a.thickness / 2.0,
+                   std::atan2(p1.y - p0.y, p1.x - p0.x), a.height);
+    }
+  }
+  if (bitmap) AddBitmap(*bitmap, d.bitmap_height);
+}
+
+void PhysicsWorld::AddStaticBox(Vec2 center, double hx, double hy, double angle, double height) {
+  b2PolygonShape shape;
+  shape.SetAsBox(static_cast<float>(hx), static_cast<float>(hy), B2(center),
+                 static_cast<float>(angle));
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.userData = Tag({BodyKind::kStatic, -1, height});
+  ground_->CreateFixture(&fd);
+}
+
+void PhysicsWorld::AddWall(const Wall& w) {
+  const Vec2 d = w.to - w.from;
+  const double length = d.Norm();
+  const Vec2 u = (1.0 / length) * d;
+  const double angle = std::atan2(d.y, d.x);
+  const double half_t = w.thickness / 2.0;
+  // Solid pieces between doors; the wall's own ends reach half a thickness further so corners close.
+  std::vector<Door> doors = w.doors;
+  std::sort(doors.begin(), doors.end(), [](const Door& a, const Door& b) { return a.at < b.at; });
+  double start = -half_t;
+  auto piece = [&](double s0, double s1) {
+    if (s1 - s0 <= 1e-6) return;
+    AddStaticBox(w.from + (0.5 * (s0 + s1)) * u, (s1 - s0) / 2.0, half_t, angle, w.height);
+  };
+  for (const Door& door : doors) {
+    const double a = door.at - door.width / 2.0, b = door.at + door.width / 2.0;
+    piece(start, a);
+    if (!door.open) {
+      AddStaticBox(w.from + door.at * u, door.width / 2.0, std::min(0.025, half_t), angle, w.height);
+    }
+    start = b;
+  }
+  piece(start, length + half_t);
+}
+
+void PhysicsWorld::AddBitmap(const OccupancyGrid& grid, double height) {
+  cv::Mat occupied(grid.height(), grid.width(), CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.At({x, y}) == Cell::kOccupied) occupied.at<unsigned char>(y, x) = 255;
+    }
+  }
+  // Outer and hole borders of every occupied blob become closed chains along cell edges.
+  cv::Mat padded;
+  cv::copyMakeBorder(occupied, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat up;
+  cv::resize(padded, up, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(up, contours, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE);
+  const double r = grid.resolution();
+  for (const auto& c : contours) {
+    std::vector<b2Vec2> v;
+    for (const cv::Point& p : c) {
+      // Upsampled pixel p covers cell ((p-2)/2); its outer corner lies half a pixel outward:
+      // using pixel coordinates (p + 0.5) / 2 - 1 puts the chain on the cells' edges.
+      const Vec2 local{((p.x + 0.5) / 2.0 - 1.0) * r, ((p.y + 0.5) / 2.0 - 1.0) * r};
+      const b2Vec2 q = B2(grid.LocalToWorld(local));
+      if (v.empty() || b2DistanceSquared(v.back(), q) > 1e-8f) v.push_back(q);
+    }
+    while (v.size() > 1 && b2DistanceSquared(v.front(), v.back()) <= 1e-8f) v.pop_back();
+    if (v.size() < 3) continue;
+    b2ChainShape chain;
+    chain.CreateLoop(v.data(), static_cast<int32>(v.size()));
+    b2FixtureDef fd;
+    fd.shape = &chain;
+    fd.userData = Tag({BodyKind::kStatic, -1, height});
+    ground_->CreateFixture(&fd);
+  }
+}
+
+b2Body* PhysicsWorld::CreateCircleBody(Vec2 position, double radius, double mass, FixtureTag tag) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = B2(position);
+  def.fixedRotation = tag.kind == BodyKind::kPedestrian;
+  def.bullet = false;
+  b2Body* body = world_.CreateBody(&def);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(radius);
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.density = static_cast<float>(mass / (3.14159265358979323846 * radius * radius));
+  fd.friction = 0.0f;
+  fd.userData = Tag(tag);
+  body->CreateFixture(&fd);
+  return body;
+}
+
+b2Body* PhysicsWorld::CreatePolygonBody(const Pose2& pose, const std::vector<Vec2>& vertices,
+                                        double mass, FixtureTag tag) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = B2(pose.Translation());
+  def.angle = static_cast<float>(pose.theta);
+  b2Body* body = world_.CreateBody(&def);
+  std::vector<b2Vec2> v;
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    v.push_back(B2(vertices[i]));
+    area2 += Cross(vertices[i], vertices[(i + 1) % vertices.size()]);
+  }
+  b2PolygonShape shape;
+  shape.Set(v.data(), static_cast<int32>(v.size()));
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.density = static_cast<float>(mass / (area2 / 2.0));
+  fd.friction = 0.0f;
+  fd.userData = Tag(tag);
+  body->CreateFixture(&fd);
+  return body;
+}
+
+void PhysicsWorld::Step(double dt) {
+  world_.Step(static_cast<float>(dt), /*velocityIterations=*/8, /*positionIterations=*/3);
+}
+
+RayHit PhysicsWorld::RayCast(Vec2 origin, double angle, double max_range, double z,
+                             const b2Body* ignore) const {
+  ClosestVisibleHit cb(z, ignore);
+  const Vec2 end = origin + max_range * Vec2{std::cos(angle), std::sin(angle)};
+  world_.RayCast(&cb, B2(origin), B2(end));
+  if (cb.tag_ == nullptr) return {std::numeric_limits<double>::infinity(), BodyKind::kStatic, -1};
+  return {static_cast<double>(cb.fraction_) * max_range, cb.tag_->kind, cb.tag_->owner};
+}
+
+std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) const {
+  struct Query : b2QueryCallback {
+    std::vector<const b2Fixture*> found;
+    bool ReportFixture(b2Fixture* f) override {
+      if (f->GetBody()->GetType() == b2_staticBody) found.push_back(f);
+      return true;
+    }
+  } q;
+  b2AABB box;
+  box.lowerBound = B2({p.x - radius, p.y - radius});
+  box.upperBound = B2({p.x + radius, p.y + radius});
+  world_.QueryAABB(&q, box);
+  std::vector<ObstaclePoint> out;
+  for (const b2Fixture* f : q.found) {
+    const ObstaclePoint o = NearestOnFixture(f, p);
+    if (o.distance <= radius) out.push_back(o);
+  }
+  std::sort(out.begin(), out.end(), [](const ObstaclePoint& a, const ObstaclePoint& b) {
+    return a.distance < b.distance || (a.distance == b.distance &&
+                                       (a.point.x < b.point.x ||
+                                        (a.point.x == b.point.x && a.point.y < b.point.y)));
+  });
+  return out;
+}
+
+Bounds PhysicsWorld::StaticBounds() const {
+  Bounds b{{1e300, 1e300}, {-1e300, -1e300}};
+  for (const b2Fixture* f = ground_->GetFixtureList(); f; f = f->GetNext()) {
+    for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+      const b2AABB& a = f->GetAABB(c);
+      b.min = {std::min(b.min.x, double{a.lowerBound.x}), std::min(b.min.y, double{a.lowerBound.y})};
+      b.max = {std::max(b.max.x, double{a.upperBound.x}), std::max(b.max.y, double{a.upperBound.y})};
+    }
+  }
+  return b;
+}
+
+OccupancyGrid PhysicsWorld::Rasterize(double resolution, double margin) const {
+  const Bounds b = StaticBounds();
+  const Pose2 origin{b.min.x - margin, b.min.y - margin, 0.0};
+  const int w = static_cast<int>(std::ceil((b.max.x - b.min.x + 2 * margin) / resolution));
+  const int h = static_cast<int>(std::ceil((b.max.y - b.min.y + 2 * margin) / resolution));
+  OccupancyGrid grid(w, h, resolution, origin, Cell::kFree);
+  // A cell is occupied when its centre lies inside (or within half a cell of) static geometry.
+  const double half = resolution / 2.0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Vec2 c = grid.CellCenter({x, y});
+      struct Hit : b2QueryCallback {
+        Vec2 p;
+        double half;
+        bool occupied = false;
+        bool ReportFixture(b2Fixture* f) override {
+          if (f->GetBody()->GetType() != b2_staticBody) return true;
+          const b2Shape::Type t = f->GetShape()->GetType();
+          const bool solid = t == b2Shape::e_circle || t == b2Shape::e_polygon;
+          const ObstaclePoint o = NearestOnFixture(f, p);
+          // Solid shapes: centre inside; outlines (chains): the line passes through the cell.
+          if ((solid && o.distance == 0.0) ||
+              (std::abs(o.point.x - p.x) <= half && std::abs(o.point.y - p.y) <= half)) {
+            occupied = true;
+            return false;
+          }
+          return true;
+        }
+      } hit;
+      hit.p = c;
+      hit.half = half;
+      b2AABB box;
+      box.lowerBound = B2({c.x - half, c.y - half});
+      box.upperBound = B2({c.x + half, c.y + half});
+      world_.QueryAABB(&hit, box);
+      if (hit.occupied) grid.Set({x, y}, Cell::kOccupied);
+    }
+  }
+  return grid;
+}
+
+}  // namespace dsloc

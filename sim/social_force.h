@@ -1,0 +1,41 @@
+// The social force model for pedestrians: driving force, exponential repulsion from other people
+// (anisotropic) and from obstacles, and group cohesion. Source: Helbing & Molnar (1995),
+// Helbing, Farkas & Vicsek (2000), Moussaid et al. (2010) for group attraction.
+#pragma once
+
+#include <vector>
+
+#include "core/pose2.h"
+
+namespace dsloc {
+
+struct SocialForceParams {
+  double relaxation_time = 0.5;   // s (tau)
+  double person_strength = 4.0;   // m/s^2 (A / m) at contact
+  double person_range = 0.35;     // m (B)
+  double anisotropy = 0.35;       // lambda: weight of people behind
+  double obstacle_strength = 6.0; // m/s^2
+  double obstacle_range = 0.2;    // m
+  double group_strength = 1.0;    // m/s^2 per m beyond the group radius
+  double interaction_radius = 3.0;  // m; farther people and obstacles are ignored
+  double max_speed_factor = 1.3;  // speed is capped at factor * desired speed
+};
+
+struct Neighbour {
+  Vec2 position;
+  Vec2 velocity;
+  double radius;
+};
+
+// Acceleration of a walker (per unit mass).
+//   driving:  (v0 e - v) / tau                                 (Helbing & Molnar eq. 2)
+//   people:   A exp((r_ij - d_ij)/B) n_ij w(phi)               (Helbing et al. 2000, eq. 3)
+//             w(phi) = lambda + (1 - lambda)(1 + cos phi)/2
+//   walls:    A_w exp((r_i - d_iW)/B_w) n_iW
+Vec2 DrivingAcceleration(Vec2 velocity, Vec2 desired_velocity, const SocialForceParams& p);
+Vec2 PersonRepulsion(Vec2 position, Vec2 velocity, double radius, const Neighbour& other,
+                     const SocialForceParams& p);
+Vec2 ObstacleRepulsion(Vec2 position, double radius, Vec2 obstacle_point, double distance,
+                       const SocialForceParams& p);
+
+}  // namespace dsloc

@@ -1,0 +1,18 @@
+// Shared pieces of the dsloc command-line program: exit codes, atomic file output, JSON text.
+// Source: dsloc CLI conventions (exit 0 ok, 1 expectation failed, 2 bad input).
+#pragma once
+
+#include <string>
+
+namespace dsloc::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+// Writes `text` to `path` through a temporary file and a rename, so a failure never leaves a
+// half-written file in place of a good one. Throws InputError when the folder is not writable.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+std::string JsonString(const std::string& s);
+
+}  // namespace dsloc::cli

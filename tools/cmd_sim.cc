@@ -1,0 +1,98 @@
+// `dsloc sim`: run a scenario's simulation headless, write a trace, print summary and hash.
+// Source: dsloc CLI (README.md).
+#include "tools/cmd_sim.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "core/io/input_error.h"
+#include "scenarios/sim_run.h"
+#include "sim/trace.h"
+#include "tools/cli_common.h"
+
+namespace dsloc::cli {
+namespace {
+
+struct SimOptions {
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  std::string trace;
+  bool json = false;
+};
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+int RunSimCommand(const SimOptions& o) {
+  SimScenario s = LoadSimScenario(o.scenario);
+  if (o.seed) s.config.seed = *o.seed;
+  if (o.duration) {
+    if (!(*o.duration > 0.0) || !std::isfinite(*o.duration)) {
+      throw InputError("--duration: expected a finite number of seconds > 0");
+    }
+    s.duration = *o.duration;
+  }
+  std::ostringstream trace;
+  TraceSink sink = nullptr;
+  if (!o.trace.empty()) sink = [&trace](const std::string& line) { trace << line << '\n'; };
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimRunSummary r = RunSim(s, sink);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
+  const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
+  if (o.json) {
+    std::cout << "{\"scenario\":" << JsonString(o.scenario) << ",\"seed\":" << s.config.seed
+              << ",\"sim_seconds\":" << Fixed(r.sim_seconds, 3) << ",\"ticks\":" << r.ticks
+              << ",\"scans\":" << r.scans << ",\"trace_hash\":\"" << HexDigest(r.trace_hash)
+              << "\",\"final_true\":[" << Fixed(r.final_true.x, 4) << ","
+              << Fixed(r.final_true.y, 4) << "," << Fixed(r.final_true.theta, 4)
+              << "],\"final_odometry\":[" << Fixed(r.final_odometry.x, 4) << ","
+              << Fixed(r.final_odometry.y, 4) << "," << Fixed(r.final_odometry.theta, 4)
+              << "],\"odometry_error_m\":" << Fixed(r.odometry_error, 4)
+              << ",\"max_pedestrians\":" << r.max_pedestrians
+              << ",\"pedestrian_hits\":" << r.pedestrian_hits
+              << ",\"wall_seconds\":" << Fixed(wall, 4) << ",\"real_time_factor\":" << Fixed(rtf, 1)
+              << "}\n";
+  } else {
+    std::cout << "scenario      " << o.scenario << "\n"
+              << "seed          " << s.config.seed << "\n"
+              << "simulated     " << Fixed(r.sim_seconds, 2) << " s (" << r.ticks << " ticks at "
+              << s.config.physics_hz << " Hz), " << r.scans << " scans\n"
+              << "true pose     " << Fixed(r.final_true.x, 3) << " " << Fixed(r.final_true.y, 3)
+              << " " << Fixed(r.final_true.theta, 3) << "\n"
+              << "odometry pose " << Fixed(r.final_odometry.x, 3) << " "
+              << Fixed(r.final_odometry.y, 3) << " " << Fixed(r.final_odometry.theta, 3)
+              << "  (drift " << Fixed(r.odometry_error, 3) << " m)\n"
+              << "pedestrians   up to " << r.max_pedestrians << ", " << r.pedestrian_hits
+              << " beams hit people\n"
+              << "wall time     " << Fixed(wall, 3) << " s (" << Fixed(rtf, 0)
+              << "x real time)\n"
+              << "trace hash    " << HexDigest(r.trace_hash) << "\n";
+    if (!o.trace.empty()) std::cout << "trace         " << o.trace << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSimCommand(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<SimOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "sim", "Run a scenario's simulation headless: prints a summary and the trace hash");
+  sub->add_option("scenario", opts->scenario, "Scenario YAML file")->required();
+  sub->add_option("--seed", opts->seed, "Override the scenario's seed");
+  sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
+  sub->add_option("--trace", opts->trace, "Write a JSONL trace (one line per scan)");
+  sub->add_flag("--json", opts->json, "Print the summary as one JSON object");
+  sub->callback([opts, &exit_code] { exit_code = RunSimCommand(*opts); });
+}
+
+}  // namespace dsloc::cli

@@ -1,0 +1,34 @@
+// dsloc: the command-line program (sim, and later run, net, render, map, replay, sweep).
+// Source: dsloc CLI conventions: exit 0 ok, 1 expectation failed, 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "core/io/input_error.h"
+#include "tools/cli_common.h"
+#include "tools/cmd_sim.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dsloc: discrete-status-based localization test bench (Lee & Chung 2006)"};
+  app.require_subcommand(1);
+  int exit_code = dsloc::cli::kExitOk;
+  dsloc::cli::AddSimCommand(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return dsloc::cli::kExitBadInput;
+  } catch (const dsloc::InputError& e) {
+    std::cerr << "dsloc: error: " << e.what() << "\n";
+    return dsloc::cli::kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "dsloc: error: " << e.what() << "\n";
+    return dsloc::cli::kExitBadInput;
+  }
+  return exit_code;
+}
