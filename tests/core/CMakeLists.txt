@@ -6,3 +6,4 @@ dsloc_add_test(dsloc_core_tests
   LIBS dsloc_core)
 
 add_subdirectory(io)
+add_subdirectory(petri)
