@@ -1,5 +1,8 @@
 dsloc_add_test(dsloc_core_io_tests
   SOURCES
     map_server_test.cc
+    petri_net_dot_test.cc
+    petri_net_pnml_test.cc
+    petri_net_yaml_test.cc
     yaml_map_test.cc
-  LIBS dsloc_core_io)
+  LIBS dsloc_core_io pugixml::pugixml)
