@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/io/map_server.h"
 #include "robots/robot_yaml.h"
 #include "sim/world_yaml.h"
 
@@ -157,6 +158,9 @@ SimScenario ReadSimSection(YamlMap& m) {
   s.robot_file = ResolveBeside(m.file(), m.String("robot"));
   s.config.world = LoadWorld(s.world_file);
   s.config.robot = LoadRobot(s.robot_file);
+  if (!s.config.world.bitmap_yaml.empty()) {
+    s.config.bitmap = LoadMapServerMap(s.config.world.bitmap_yaml);
+  }
   const auto start = m.Numbers("start", 3);
   s.config.start = {start[0], start[1], NormalizeAngle(start[2] * kDeg)};
   s.config.seed = m.Seed("seed", 1);

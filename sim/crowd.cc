@@ -44,7 +44,7 @@ Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering)
       const Vec2 target = g->target_robot ? robot : g->point;
       const Vec2 slot = target + g->ring_radius * Vec2{std::cos(g->slot_angle),
                                                        std::sin(g->slot_angle)};
-      const Vec2 v = towards(slot, 0.8);
+      const Vec2 v = towards(slot, 0.3);
       if ((slot - pos).Norm() < 0.15) {
         w.heading = std::atan2(target.y - pos.y, target.x - pos.x);
         return {};

@@ -29,7 +29,9 @@ void RobotBody::BeforePhysics(double dt) {
   if (robot_.drive == DriveType::kDifferential) target.vy = 0.0;
   current_ = LimitTwist(current_, target, robot_.limits, dt);
   const Twist ground = odometry_.Step(current_, dt);
-  const double th = body_->GetAngle();
+  // Box2D integrates x += v dt with this velocity: taking the heading at mid-step makes that
+  // Euler step the midpoint rule the odometry uses, so exact wheels give exact odometry.
+  const double th = body_->GetAngle() + ground.w * dt / 2.0;
   const double c = std::cos(th), s = std::sin(th);
   body_->SetLinearVelocity(b2Vec2(static_cast<float>(c * ground.vx - s * ground.vy),
                                   static_cast<float>(s * ground.vx + c * ground.vy)));

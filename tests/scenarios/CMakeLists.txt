@@ -1,1 +1,6 @@
-# tests for scenarios/
+dsloc_add_test(dsloc_scenarios_tests
+  SOURCES
+    motion_script_test.cc
+    sim_run_test.cc
+    sim_scenario_test.cc
+  LIBS dsloc_scenarios)

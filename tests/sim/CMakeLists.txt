@@ -1,1 +1,8 @@
-# tests for sim/
+dsloc_add_test(dsloc_sim_tests
+  SOURCES
+    crowd_test.cc
+    lrf_test.cc
+    physics_world_test.cc
+    robot_body_test.cc
+    world_yaml_test.cc
+  LIBS dsloc_sim)

@@ -1,1 +1,6 @@
-# tests for tools/
+dsloc_add_test(dsloc_cli_tests
+  SOURCES
+    cli_sim_test.cc
+  LIBS dsloc_core)
+target_compile_definitions(dsloc_cli_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_cli_tests dsloc)

@@ -1,0 +1,36 @@
+// Runs the dsloc program in a child process and captures its exit code, stdout and stderr.
+// Source: dsloc CLI tests (POSIX popen with stderr redirected to a file).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace dsloc::testing_cli {
+
+struct CliResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+inline CliResult RunCli(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "dsloc_cli_stderr.txt";
+  const std::string cmd = std::string(DSLOC_CLI) + " " + args + " 2>" + err_file;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, ss.str()};
+}
+
+}  // namespace dsloc::testing_cli
