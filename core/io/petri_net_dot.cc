@@ -15,9 +15,12 @@ namespace {
 std::string Quote(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
-    if (c == '"') q += "\\\"";
-    else if (c == '\n') q += "\\n";
-    else q += c;
+    if (c == '"')
+      q += "\\\"";
+    else if (c == '\n')
+      q += "\\n";
+    else
+      q += c;
   }
   return q + "\"";
 }
@@ -32,9 +35,10 @@ std::string Tokens(int n) {
 
 std::string PlaceNode(const Place& p, int tokens, const std::string& indent) {
   std::string label = p.id;
-  if (!p.label.empty()) label.append("\n").append(p.label);
-  if (tokens > 0) label.append("\n").append(Tokens(tokens));
-  std::string s = indent + Quote(p.id) + " [shape=circle, fixedsize=false, label=" + Quote(label);
+  label.append("\n").append(tokens > 0 ? Tokens(tokens) : " ");
+  std::string s =
+      indent + Quote(p.id) + " [shape=circle, width=0.6, fixedsize=true, label=" + Quote(label);
+  if (!p.label.empty()) s += ", xlabel=" + Quote(p.label);
   if (tokens > 0) s += ", style=filled, fillcolor=\"#ffe08a\", penwidth=2";
   return s + "];\n";
 }
@@ -46,7 +50,7 @@ std::string ToDot(const PetriNet& net, const Marking& marking) {
     throw PetriNetError("ToDot: marking does not fit net " + net.name());
   }
   std::string out = "digraph " + Quote(net.name()) + " {\n";
-  out += "  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=10];\n";
+  out += "  rankdir=LR;\n  forcelabels=true;\n  node [fontname=\"Helvetica\", fontsize=10];\n";
   out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   out += "  label=" + Quote(net.name() + " " + marking.ToString(net)) + ";\n";
   for (std::size_t c = 0; c < net.categories().size(); ++c) {

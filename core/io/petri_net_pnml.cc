@@ -2,9 +2,8 @@
 // Source: ISO/IEC 15909-2:2011; PNML 2009 grammar; pugixml 1.13 DOM API.
 #include "core/io/petri_net_pnml.h"
 
-#include <sstream>
-
 #include <pugixml.hpp>
+#include <sstream>
 
 #include "core/petri/petri_error.h"
 

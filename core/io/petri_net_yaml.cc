@@ -2,12 +2,12 @@
 // Source: dsloc input rules (core/io/yaml_map.h); yaml-cpp 0.7 node API.
 #include "core/io/petri_net_yaml.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/io/input_error.h"
 #include "core/io/yaml_map.h"

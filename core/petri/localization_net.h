@@ -15,14 +15,14 @@ inline constexpr std::string_view kLocalizationNetSource = "core/petri/localizat
 
 // External events of the localization net (the `event:` of t1-t8 and t14).
 namespace net_event {
-inline constexpr std::string_view kPoly = "Poly";          // t1: P2 -> P1
-inline constexpr std::string_view kNpoly = "Npoly";        // t2: P1 -> P2
-inline constexpr std::string_view kStatic = "SE";          // t3: P4 -> P3
-inline constexpr std::string_view kDynamic = "DE";         // t4: P3 -> P4
-inline constexpr std::string_view kLocal = "Loc";          // t5: P6 -> P5
-inline constexpr std::string_view kGlobal = "Glo";         // t6: P5 -> P6
-inline constexpr std::string_view kReliable = "Rel";       // t7: P8 -> P7
-inline constexpr std::string_view kNotReliable = "Nrel";   // t8: P7 -> P8
+inline constexpr std::string_view kPoly = "Poly";                // t1: P2 -> P1
+inline constexpr std::string_view kNpoly = "Npoly";              // t2: P1 -> P2
+inline constexpr std::string_view kStatic = "SE";                // t3: P4 -> P3
+inline constexpr std::string_view kDynamic = "DE";               // t4: P3 -> P4
+inline constexpr std::string_view kLocal = "Loc";                // t5: P6 -> P5
+inline constexpr std::string_view kGlobal = "Glo";               // t6: P5 -> P6
+inline constexpr std::string_view kReliable = "Rel";             // t7: P8 -> P7
+inline constexpr std::string_view kNotReliable = "Nrel";         // t8: P7 -> P8
 inline constexpr std::string_view kInitialPose = "InitialPose";  // t14: P15/P16/P17 -> P14
 }  // namespace net_event
 

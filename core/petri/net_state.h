@@ -16,7 +16,7 @@ namespace dsloc {
 struct FiringRecord {
   std::uint64_t sequence = 0;  // 0, 1, 2, ... over the life of the NetState
   int transition = 0;
-  std::string cause;           // the event name, "quiescence" or "direct"
+  std::string cause;  // the event name, "quiescence" or "direct"
   Marking after;
   bool operator==(const FiringRecord&) const = default;
 };

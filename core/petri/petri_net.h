@@ -1,5 +1,6 @@
 // A plain place/transition net: places, categories, transitions with weighted and read arcs.
-// Source: Murata, "Petri nets: properties, analysis and applications" (1989); Lee & Chung (2006) III.
+// Source: Murata, "Petri nets: properties, analysis and applications" (1989); Lee & Chung (2006)
+// III.
 #pragma once
 
 #include <optional>
@@ -16,8 +17,8 @@ struct Place {
 
 // A set of places holding exactly one token in every reachable marking (a P-invariant).
 struct Category {
-  std::string id;     // e.g. "set7"
-  std::string label;  // e.g. "robot position"
+  std::string id;           // e.g. "set7"
+  std::string label;        // e.g. "robot position"
   std::vector<int> places;  // indices into PetriNet::places(), declaration order
 };
 
@@ -32,10 +33,10 @@ struct Arc {
 // A transition with a non-empty `event` is external: it fires only when that event is reported
 // (see FireEvent); all others are internal and fire in FireToQuiescence.
 struct Transition {
-  std::string id;      // unique, e.g. "t16_from_P15_P10"
-  std::string paper;   // the paper's transition this one implements, e.g. "t16" (may be empty)
-  std::string event;   // external event name, e.g. "Poly"; empty for internal transitions
-  std::string label;   // human text
+  std::string id;     // unique, e.g. "t16_from_P15_P10"
+  std::string paper;  // the paper's transition this one implements, e.g. "t16" (may be empty)
+  std::string event;  // external event name, e.g. "Poly"; empty for internal transitions
+  std::string label;  // human text
   std::vector<Arc> inputs;
   std::vector<Arc> outputs;
   std::vector<Arc> reads;

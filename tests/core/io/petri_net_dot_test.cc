@@ -1,10 +1,10 @@
 #include "core/io/petri_net_dot.h"
 
-#include <cstdlib>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
 
 #include "core/io/petri_net_yaml.h"
 
@@ -18,10 +18,10 @@ TEST(PetriNetDot, DrawsTokensClustersAndEnabledTransitions) {
   const LoadedPetriNet n = LoadLocalizationNet();
   const std::string dot = ToDot(n.net, n.initial);
   EXPECT_THAT(dot, HasSubstr("subgraph \"cluster_set7\" {\n    label=\"set7: robot position\";"));
-  EXPECT_THAT(dot, HasSubstr("\"P17\" [shape=circle, fixedsize=false, label=\"P17\\nposition "
-                             "unknown\\n●\", style=filled"));
-  EXPECT_THAT(dot, HasSubstr("\"P16\" [shape=circle, fixedsize=false, label=\"P16\\nposition "
-                             "from localizer\"];"));
+  EXPECT_THAT(dot, HasSubstr("\"P17\" [shape=circle, width=0.6, fixedsize=true, label=\"P17\\n●\", "
+                             "xlabel=\"position unknown\", style=filled"));
+  EXPECT_THAT(dot, HasSubstr("\"P16\" [shape=circle, width=0.6, fixedsize=true, label=\"P16\\n \", "
+                             "xlabel=\"position from localizer\"];"));
   EXPECT_THAT(dot, HasSubstr("\"t1\" [shape=box, height=0.2, label=\"t1\\n[Poly]\", penwidth=2.5"));
   EXPECT_THAT(dot, HasSubstr("\"t2\" [shape=box, height=0.2, label=\"t2\\n[Npoly]\", color="));
   EXPECT_THAT(dot, HasSubstr("\"P1\" -> \"t9_from_P10\" [style=dashed, dir=both"));
@@ -45,7 +45,7 @@ TEST(PetriNetDot, OutputIsDeterministicAndEdgesSorted) {
   EXPECT_TRUE(std::is_sorted(edges.begin(), edges.end()));
   // A different marking changes only what it should.
   const Marking m = Marking::OfPlaces(a.net, {"P2", "P3", "P5", "P7", "P10", "P12", "P16"});
-  EXPECT_THAT(ToDot(a.net, m), Not(HasSubstr("label=\"P17\\nposition unknown\\n●\"")));
+  EXPECT_THAT(ToDot(a.net, m), Not(HasSubstr("label=\"P17\\n●\"")));
 }
 
 TEST(PetriNetDot, WeightsAndManyTokens) {
@@ -53,7 +53,7 @@ TEST(PetriNetDot, WeightsAndManyTokens) {
   ts[0] = {"t", "", "", "", {{0, 2}}, {{1, 1}}, {}};
   const PetriNet net("w", {{"A", "say \"a\""}, {"B", ""}}, {}, std::move(ts));
   const std::string dot = ToDot(net, Marking({7, 2}));
-  EXPECT_THAT(dot, HasSubstr("label=\"A\\nsay \\\"a\\\"\\n●×7\""));
+  EXPECT_THAT(dot, HasSubstr("label=\"A\\n●×7\", xlabel=\"say \\\"a\\\"\""));
   EXPECT_THAT(dot, HasSubstr("label=\"B\\n●●\""));
   EXPECT_THAT(dot, HasSubstr("\"A\" -> \"t\" [arrowhead=normal, label=\"2\"];"));
   EXPECT_THAT(dot, HasSubstr("\"t\" -> \"B\" [arrowhead=normal];"));

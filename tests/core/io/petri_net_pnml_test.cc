@@ -1,11 +1,11 @@
 #include "core/io/petri_net_pnml.h"
 
-#include <map>
-#include <set>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <map>
 #include <pugixml.hpp>
+#include <set>
 
 #include "core/io/petri_net_yaml.h"
 

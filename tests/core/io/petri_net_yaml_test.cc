@@ -78,17 +78,19 @@ TEST(PetriNetYaml, CategoryTokenCounts) {
                                       "initial tokens (P=1, Q=1), expected exactly one"));
   const std::string none = "net: x\ncategories: [{id: s}]\nplaces: [{id: P, category: s}]\n";
   EXPECT_THAT(ErrorOf(none), HasSubstr("category s holds 0 initial tokens, expected exactly one"));
-  const std::string empty = "net: x\ncategories: [{id: s}, {id: e}]\n"
-                            "places: [{id: P, category: s, tokens: 1}]\n";
+  const std::string empty =
+      "net: x\ncategories: [{id: s}, {id: e}]\n"
+      "places: [{id: P, category: s, tokens: 1}]\n";
   EXPECT_THAT(ErrorOf(empty), HasSubstr("2:28: categories[1].id: category e has no places"));
   EXPECT_THAT(ErrorOf("net: x\ncategories: [{id: s}]\nplaces: [{id: P, category: t}]\n"),
               HasSubstr("3:28: places[0].category: unknown category 't' (categories: s)"));
 }
 
 TEST(PetriNetYaml, NonPositiveOrNonIntegerWeightsAndTokens) {
-  EXPECT_THAT(ErrorOf(Net("  - {id: on, in: {S0: 0}, out: {S1: 1}}\n")),
-              HasSubstr("net.yaml:11:23: transitions[0].in.S0: expected an integer in [1, 1000000], "
-                        "got '0'"));
+  EXPECT_THAT(
+      ErrorOf(Net("  - {id: on, in: {S0: 0}, out: {S1: 1}}\n")),
+      HasSubstr("net.yaml:11:23: transitions[0].in.S0: expected an integer in [1, 1000000], "
+                "got '0'"));
   EXPECT_THAT(ErrorOf(Net("  - {id: on, in: {S0: -2}, out: {S1: 1}}\n")),
               HasSubstr("transitions[0].in.S0: expected an integer in [1, 1000000], got '-2'"));
   EXPECT_THAT(ErrorOf(Net("  - {id: on, in: {S0: 1}, out: {S1: 1.5}}\n")),
@@ -112,8 +114,9 @@ TEST(PetriNetYaml, StructuralProblems) {
 TEST(PetriNetYaml, UnknownKeysMissingKeysAndBadYaml) {
   EXPECT_THAT(ErrorOf(Net("  - {id: on, in: {S0: 1}, out: {S1: 1}, guard: x}\n")),
               HasSubstr("net.yaml:11:41: transitions[0].guard: unknown key"));
-  EXPECT_THAT(ErrorOf(std::string(kHeader) + "  - {id: on, in: {S0: 1}, out: {S1: 1}}\ncolour: red\n"),
-              HasSubstr("net.yaml:12:1: colour: unknown key"));
+  EXPECT_THAT(
+      ErrorOf(std::string(kHeader) + "  - {id: on, in: {S0: 1}, out: {S1: 1}}\ncolour: red\n"),
+      HasSubstr("net.yaml:12:1: colour: unknown key"));
   EXPECT_THAT(ErrorOf("categories: []\nplaces: [{id: P}]\n"),
               HasSubstr("net: required key is missing"));
   EXPECT_THAT(ErrorOf("net: x\nplaces: []\n"), HasSubstr("places: expected a non-empty list"));

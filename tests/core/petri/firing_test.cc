@@ -56,9 +56,9 @@ TEST(Firing, FiringADisabledTransitionIsAnError) {
 
 TEST(Firing, InvariantViolationIsReportedAfterFiring) {
   // Category {A, B}; "leak" consumes A and produces nothing, "double" produces two tokens.
-  const PetriNet net("c", {{"A", ""}, {"B", ""}}, {{"set", "", {0, 1}}},
-                     {T("move", {{0, 1}}, {{1, 1}}), T("leak", {{0, 1}}, {}),
-                      T("double", {{0, 1}}, {{1, 2}})});
+  const PetriNet net(
+      "c", {{"A", ""}, {"B", ""}}, {{"set", "", {0, 1}}},
+      {T("move", {{0, 1}}, {{1, 1}}), T("leak", {{0, 1}}, {}), T("double", {{0, 1}}, {{1, 2}})});
   EXPECT_EQ(Fire(net, Marking({1, 0}), 0), Marking({0, 1}));
   try {
     Fire(net, Marking({1, 0}), 1);
@@ -67,24 +67,30 @@ TEST(Firing, InvariantViolationIsReportedAfterFiring) {
     EXPECT_THAT(e.what(), HasSubstr("after firing leak in {A}: marking {}"));
     EXPECT_THAT(e.what(), HasSubstr("category set holds 0 tokens"));
   }
-  EXPECT_THAT([&] { Fire(net, Marking({1, 0}), 2); },
-              ::testing::ThrowsMessage<PetriNetError>(HasSubstr("set holds 2 tokens")));
+  EXPECT_THAT(
+      [&] {
+        Fire(net, Marking({1, 0}), 2);
+      },
+      ::testing::ThrowsMessage<PetriNetError>(HasSubstr("set holds 2 tokens")));
 }
 
 TEST(Firing, EventFiresFirstEnabledTransitionOfThatEvent) {
   // Event "go" moves the token to C from A or from B; "back" moves C to A.
-  const PetriNet net("e", {{"A", ""}, {"B", ""}, {"C", ""}}, {{"s", "", {0, 1, 2}}},
-                     {T("go_from_A", {{0, 1}}, {{2, 1}}, {}, "go"),
-                      T("go_from_B", {{1, 1}}, {{2, 1}}, {}, "go"),
-                      T("back", {{2, 1}}, {{0, 1}}, {}, "back")});
+  const PetriNet net(
+      "e", {{"A", ""}, {"B", ""}, {"C", ""}}, {{"s", "", {0, 1, 2}}},
+      {T("go_from_A", {{0, 1}}, {{2, 1}}, {}, "go"), T("go_from_B", {{1, 1}}, {{2, 1}}, {}, "go"),
+       T("back", {{2, 1}}, {{0, 1}}, {}, "back")});
   const EventOutcome from_b = FireEvent(net, Marking({0, 1, 0}), "go");
   EXPECT_EQ(from_b.fired, 1);
   EXPECT_EQ(from_b.marking, Marking({0, 0, 1}));
   const EventOutcome already = FireEvent(net, Marking({0, 0, 1}), "go");
   EXPECT_EQ(already.fired, std::nullopt);
   EXPECT_EQ(already.marking, Marking({0, 0, 1}));
-  EXPECT_THAT([&] { FireEvent(net, Marking({1, 0, 0}), "jump"); },
-              ::testing::ThrowsMessage<PetriNetError>(HasSubstr("no transition for event 'jump'")));
+  EXPECT_THAT(
+      [&] {
+        FireEvent(net, Marking({1, 0, 0}), "jump");
+      },
+      ::testing::ThrowsMessage<PetriNetError>(HasSubstr("no transition for event 'jump'")));
 }
 
 TEST(Firing, QuiescenceFiresInternalTransitionsInDeclaredOrderOnly) {

@@ -1,13 +1,14 @@
 // The localization net of DESIGN.md: the paper's marking sequences and an exhaustive check of the
 // action rules over every situation and every starting action marking.
-#include <fstream>
-#include <sstream>
+#include "core/petri/localization_net.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "core/io/petri_net_yaml.h"
-#include "core/petri/localization_net.h"
 #include "core/petri/net_state.h"
 
 namespace dsloc {
@@ -55,13 +56,13 @@ TEST(LocalizationNet, InitialMarkingIsFig6a) {
 TEST(LocalizationNet, Fig6GlobalToLocal) {
   NetState s = FromPlaces({"P2", "P3", "P6", "P8", "P10", "P13", "P17"});
   // 6(b): reliability 89 % (Rel), v(s) 40.7 m^2 still global (Glo: nothing to do).
-  EXPECT_THAT(Update(s, {net_event::kNpoly, net_event::kStatic, net_event::kGlobal,
-                         net_event::kReliable}),
-              ElementsAreArray({"P2", "P3", "P6", "P7", "P10", "P13", "P17"}));
+  EXPECT_THAT(
+      Update(s, {net_event::kNpoly, net_event::kStatic, net_event::kGlobal, net_event::kReliable}),
+      ElementsAreArray({"P2", "P3", "P6", "P7", "P10", "P13", "P17"}));
   // 6(c): v(s) 29.99 m^2 (Loc), reliability 74 % (Rel).
-  EXPECT_THAT(Update(s, {net_event::kNpoly, net_event::kStatic, net_event::kLocal,
-                         net_event::kReliable}),
-              ElementsAreArray({"P2", "P3", "P5", "P7", "P10", "P12", "P16"}));
+  EXPECT_THAT(
+      Update(s, {net_event::kNpoly, net_event::kStatic, net_event::kLocal, net_event::kReliable}),
+      ElementsAreArray({"P2", "P3", "P5", "P7", "P10", "P12", "P16"}));
   // 6(d): same events, same marking.
   EXPECT_THAT(Update(s, {net_event::kLocal, net_event::kReliable}),
               ElementsAreArray({"P2", "P3", "P5", "P7", "P10", "P12", "P16"}));
@@ -147,7 +148,8 @@ TEST(LocalizationNet, ActionRulesHoldForEverySituationAndStart) {
                 const std::string want6 = (c == "P5" && want7 != "P17") ? "P12" : "P13";
                 EXPECT_THAT(s.marking().MarkedPlaces(n.net),
                             ElementsAreArray({a, b, c, d, want5, want6, want7}))
-                    << "from " << Marking::OfPlaces(n.net, {a, b, c, d, s5, s6, s7}).ToString(n.net);
+                    << "from "
+                    << Marking::OfPlaces(n.net, {a, b, c, d, s5, s6, s7}).ToString(n.net);
                 ++cases;
               }
             }

@@ -22,8 +22,11 @@ PetriNet Follower() {
 }
 
 TEST(NetState, RejectsAnInitialMarkingBreakingTheInvariant) {
-  EXPECT_THAT([] { NetState(Follower(), Marking({1, 1, 1, 0})); },
-              ::testing::ThrowsMessage<PetriNetError>(HasSubstr("category sit holds 2 tokens")));
+  EXPECT_THAT(
+      [] {
+        NetState(Follower(), Marking({1, 1, 1, 0}));
+      },
+      ::testing::ThrowsMessage<PetriNetError>(HasSubstr("category sit holds 2 tokens")));
 }
 
 TEST(NetState, EventsAndSettleAreLoggedInOrder) {

@@ -35,7 +35,9 @@ TEST(PetriNet, LooksUpIdsAndCategories) {
 }
 
 TEST(PetriNet, RejectsDuplicateIdsAcrossPlacesAndTransitions) {
-  EXPECT_THAT(ErrorOf([] { PetriNet("n", {{"A", ""}, {"A", ""}}, {}, {}); }),
+  EXPECT_THAT(ErrorOf([] {
+                PetriNet("n", {{"A", ""}, {"A", ""}}, {}, {});
+              }),
               HasSubstr("duplicate id 'A'"));
   EXPECT_THAT(ErrorOf([] {
                 PetriNet("n", TwoPlaces(), {}, {{"A", "", "", "", {{0, 1}}, {}, {}}});
@@ -63,11 +65,17 @@ TEST(PetriNet, RejectsBadArcs) {
 }
 
 TEST(PetriNet, RejectsBadCategories) {
-  EXPECT_THAT(ErrorOf([] { PetriNet("n", TwoPlaces(), {{"c", "", {}}}, {}); }),
+  EXPECT_THAT(ErrorOf([] {
+                PetriNet("n", TwoPlaces(), {{"c", "", {}}}, {});
+              }),
               HasSubstr("category c has no places"));
-  EXPECT_THAT(ErrorOf([] { PetriNet("n", TwoPlaces(), {{"c", "", {0}}, {"d", "", {0, 1}}}, {}); }),
+  EXPECT_THAT(ErrorOf([] {
+                PetriNet("n", TwoPlaces(), {{"c", "", {0}}, {"d", "", {0, 1}}}, {});
+              }),
               HasSubstr("place A is in categories c and d"));
-  EXPECT_THAT(ErrorOf([] { PetriNet("n", TwoPlaces(), {{"c", "", {0}}, {"c", "", {1}}}, {}); }),
+  EXPECT_THAT(ErrorOf([] {
+                PetriNet("n", TwoPlaces(), {{"c", "", {0}}, {"c", "", {1}}}, {});
+              }),
               HasSubstr("duplicate category id 'c'"));
 }
 
