@@ -1,8 +1,13 @@
 # dsloc_core: the localization library (no Box2D, no GL, no file formats, no clock).
 add_library(dsloc_core STATIC)
 target_sources(dsloc_core PRIVATE
+  distance_field.cc
   occupancy_grid.cc
   random.cc
+  ray_cast_exact.cc
+  ray_cast_marching.cc
+  ray_cast_strip_table.cc
+  ray_caster.cc
 )
 target_include_directories(dsloc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc

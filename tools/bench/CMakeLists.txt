@@ -7,3 +7,7 @@ function(dsloc_add_benchmark name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark dsloc_warnings)
 endfunction()
+dsloc_add_benchmark(core_ray_cast_bench SOURCES core_ray_cast_bench.cc LIBS dsloc_core)
+
+dsloc_add_benchmark(dsloc_sim_bench SOURCES sim_bench.cc LIBS dsloc_sim)
+target_compile_definitions(dsloc_sim_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,79 @@
+// Benchmark: reference-range ray casting per method on the issue's hall workload.
+// Source: issue 3 workload (10 m x 35 m hall at 0.05 m, 1000 poses, 181 beams over 180 deg, 25 m).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/ray_cast_exact.h"
+#include "core/ray_caster.h"
+#include "tests/support/range_error.h"
+#include "tests/support/synthetic_hall.h"
+#include "tools/bench/core_bench_support.h"
+
+namespace dsloc {
+namespace {
+
+const OccupancyGrid& Hall() {
+  static const OccupancyGrid g = SyntheticHall(0.05);
+  return g;
+}
+const std::vector<Pose2>& Poses() {
+  static const std::vector<Pose2> p = RandomFreePoses(Hall(), 1000, 1);
+  return p;
+}
+
+void BM_Build(benchmark::State& state, std::string method) {
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const auto c = MakeRayCaster(method, Hall());
+    bytes = c->MemoryBytes();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["table_MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+void BM_Cast(benchmark::State& state, std::string method) {
+  const auto caster = MakeRayCaster(method, Hall());
+  const BeamFan fan = PaperFan();
+  double sum = 0.0;
+  for (auto _ : state) {
+    const std::vector<double> r = caster->ScanBatch(Poses(), fan);
+    sum += r[r.size() / 2];
+    benchmark::DoNotOptimize(sum);
+  }
+  const double rays = static_cast<double>(Poses().size()) * fan.count;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rays));
+  state.counters["ms_per_update"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["table_MB"] = static_cast<double>(caster->MemoryBytes()) / 1e6;
+  if (method != "exact") {
+    const RangeErrorStats s = CompareCasters(*caster, ExactRayCaster(Hall()), Poses(), fan);
+    state.counters["err_mean_m"] = s.mean;
+    state.counters["err_p99_m"] = s.p99;
+    state.counters["err_max_m"] = s.max;
+  }
+}
+
+}  // namespace
+}  // namespace dsloc
+
+int main(int argc, char** argv) {
+  for (const char* m : {"exact", "marching", "strip_table"}) {
+    benchmark::RegisterBenchmark((std::string("BM_Build/") + m).c_str(), dsloc::BM_Build, m)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(m == std::string("strip_table") ? 2 : 20);
+    benchmark::RegisterBenchmark((std::string("BM_Cast/") + m).c_str(), dsloc::BM_Cast, m)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
+  }
+  benchmark::Initialize(&argc, argv);
+  dsloc::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintRatios({{"BM_Cast/strip_table/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
+                        {"BM_Cast/exact/min_time:1.000", "BM_Cast/marching/min_time:1.000"}});
+  benchmark::Shutdown();
+  return 0;
+}
