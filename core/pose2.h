@@ -22,7 +22,7 @@ struct Vec2 {
   friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
   friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
   friend bool operator==(Vec2, Vec2) = default;
-  double Norm() const { return std::hypot(x, y); }
+  double Norm() const { return std::sqrt(x * x + y * y); }
 };
 
 inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
@@ -53,7 +53,7 @@ struct Pose2 {
 // The motion from a to b expressed in a's frame: a.Inverse() * b.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.Inverse() * b; }
 
-inline double Distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+inline double Distance(const Pose2& a, const Pose2& b) { return (a.Translation() - b.Translation()).Norm(); }
 inline double AngleDistance(double a, double b) { return std::abs(NormalizeAngle(a - b)); }
 
 }  // namespace dsloc

@@ -71,8 +71,7 @@ Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering)
   return towards(w.spec.route[w.next], 0.3);
 }
 
-void Crowd::Update(PhysicsWorld& world, double time, double dt, Vec2 robot) {
-  (void)dt;
+void Crowd::Update(PhysicsWorld& world, double time, Vec2 robot, bool recompute_forces) {
   // Spawn and despawn on schedule (in spec order: deterministic).
   for (std::size_t i = 0; i < walkers_.size(); ++i) {
     Walker& w = walkers_[i];
@@ -95,7 +94,25 @@ void Crowd::Update(PhysicsWorld& world, double time, double dt, Vec2 robot) {
       }
     }
   }
-  // Forces from the state at the start of the tick, for every walker, then applied together.
+  // Social forces from the state at the start of the tick, for every walker, then applied
+  // together. They are recomputed at spec.force_hz and held in between (walkers re-decide at
+  // that rate, as in pedsim); the physics integrates them every tick.
+  if (recompute_forces || accel_.size() != walkers_.size()) {
+    accel_ = ComputeAccelerations(world, time, robot);
+  }
+  const SocialForceParams& p = spec_.params;
+  for (std::size_t i = 0; i < walkers_.size(); ++i) {
+    Walker& w = walkers_[i];
+    if (!w.body) continue;
+    w.body->ApplyForceToCenter(B2(w.body->GetMass() * accel_[i]), true);
+    const Vec2 v = V(w.body->GetLinearVelocity());
+    const double vmax = p.max_speed_factor * w.speed;
+    if (v.Norm() > vmax) w.body->SetLinearVelocity(B2((vmax / v.Norm()) * v));
+    if (v.Norm() > 0.05 && !w.standing) w.heading = std::atan2(v.y, v.x);
+  }
+}
+
+std::vector<Vec2> Crowd::ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 robot) {
   std::vector<Neighbour> people;
   std::vector<std::size_t> index;
   for (std::size_t i = 0; i < walkers_.size(); ++i) {
@@ -105,22 +122,25 @@ void Crowd::Update(PhysicsWorld& world, double time, double dt, Vec2 robot) {
     index.push_back(i);
   }
   const SocialForceParams& p = spec_.params;
-  std::vector<Vec2> accel(people.size());
+  std::vector<Vec2> accel(walkers_.size());
   for (std::size_t a = 0; a < people.size(); ++a) {
     Walker& w = walkers_[index[a]];
     bool gathering = false;
     const Vec2 desired = DesiredVelocity(w, time, robot, gathering);
+    w.standing = gathering && desired.Norm() == 0.0;
     Vec2 acc = DrivingAcceleration(people[a].velocity, desired, p);
-    for (std::size_t b = 0; b < people.size(); ++b) {
-      if (b != a) acc = acc + PersonRepulsion(people[a].position, people[a].velocity, w.radius,
-                                              people[b], p);
-    }
     // The robot repels walkers like a person (it is a Box2D body anyway, this keeps them polite).
     if (!gathering) {
       acc = acc + PersonRepulsion(people[a].position, people[a].velocity, w.radius,
                                   {robot, {}, 0.4}, p);
     }
-    for (const ObstaclePoint& o : world.NearbyStatic(people[a].position, 1.5)) {
+    constexpr double kSlack = 0.5;
+    if ((people[a].position - w.cache_at).Norm() > kSlack) {
+      w.cache_at = people[a].position;
+      w.nearby = world.StaticFixturesNear(w.cache_at, p.obstacle_reach + kSlack);
+    }
+    for (const ObstaclePoint& o :
+         PhysicsWorld::NearbyAmong(w.nearby, people[a].position, p.obstacle_reach)) {
       acc = acc + ObstacleRepulsion(people[a].position, w.radius, o.point, o.distance, p);
     }
     // Group cohesion: pulled towards the centroid of the rest of the group when far from it.
@@ -139,16 +159,20 @@ void Crowd::Update(PhysicsWorld& world, double time, double dt, Vec2 robot) {
         if (excess > 0.0) acc = acc + (p.group_strength * excess / d.Norm()) * d;
       }
     }
-    accel[a] = acc;
+    accel[index[a]] = acc;
   }
+  // Person-person repulsion, one exponential per pair.
+  const double reach2 = p.interaction_radius * p.interaction_radius;
   for (std::size_t a = 0; a < people.size(); ++a) {
-    Walker& w = walkers_[index[a]];
-    w.body->ApplyForceToCenter(B2(w.body->GetMass() * accel[a]), true);
-    const Vec2 v = people[a].velocity;
-    const double vmax = p.max_speed_factor * w.speed;
-    if (v.Norm() > vmax) w.body->SetLinearVelocity(B2((vmax / v.Norm()) * v));
-    if (v.Norm() > 0.05) w.heading = std::atan2(v.y, v.x);
+    for (std::size_t b = a + 1; b < people.size(); ++b) {
+      const Vec2 d = people[b].position - people[a].position;
+      if (Dot(d, d) > reach2) continue;
+      const PairForce f = MutualRepulsion(people[a], people[b], p);
+      accel[index[a]] = accel[index[a]] + f.on_first;
+      accel[index[b]] = accel[index[b]] + f.on_second;
+    }
   }
+  return accel;
 }
 
 std::vector<PedestrianState> Crowd::States() const {

@@ -46,6 +46,7 @@ struct CrowdSpec {
   double mass = 70.0;      // kg
   double height = 1.7;     // m (a laser at any usual height sees the legs/body)
   double waypoint_tolerance = 0.4;  // m
+  int force_hz = 50;  // social forces are re-evaluated at this rate (must divide the physics rate)
 };
 
 }  // namespace dsloc

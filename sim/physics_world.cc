@@ -271,7 +271,7 @@ RayHit PhysicsWorld::RayCast(Vec2 origin, double angle, double max_range, double
   return {static_cast<double>(cb.fraction_) * max_range, cb.tag_->kind, cb.tag_->owner};
 }
 
-std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) const {
+std::vector<const b2Fixture*> PhysicsWorld::StaticFixturesNear(Vec2 p, double radius) const {
   struct Query : b2QueryCallback {
     std::vector<const b2Fixture*> found;
     bool ReportFixture(b2Fixture* f) override {
@@ -283,8 +283,18 @@ std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) con
   box.lowerBound = B2({p.x - radius, p.y - radius});
   box.upperBound = B2({p.x + radius, p.y + radius});
   world_.QueryAABB(&q, box);
+  return q.found;
+}
+
+std::vector<ObstaclePoint> PhysicsWorld::NearbyAmong(
+    const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius) {
   std::vector<ObstaclePoint> out;
-  for (const b2Fixture* f : q.found) {
+  for (const b2Fixture* f : candidates) {
+    // Cheap reject: the fixture's bounding box is farther than `radius`.
+    const b2AABB& box = f->GetAABB(0);
+    const double dx = std::max({box.lowerBound.x - p.x, 0.0, p.x - box.upperBound.x});
+    const double dy = std::max({box.lowerBound.y - p.y, 0.0, p.y - box.upperBound.y});
+    if (f->GetShape()->GetChildCount() == 1 && dx * dx + dy * dy > radius * radius) continue;
     const ObstaclePoint o = NearestOnFixture(f, p);
     if (o.distance <= radius) out.push_back(o);
   }
@@ -294,6 +304,10 @@ std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) con
                                         (a.point.x == b.point.x && a.point.y < b.point.y)));
   });
   return out;
+}
+
+std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) const {
+  return NearbyAmong(StaticFixturesNear(p, radius), p, radius);
 }
 
 Bounds PhysicsWorld::StaticBounds() const {

@@ -63,6 +63,11 @@ class PhysicsWorld {
 
   // Nearest points on static geometry within `radius` of p (one per fixture, sorted by distance).
   std::vector<ObstaclePoint> NearbyStatic(Vec2 p, double radius) const;
+  // The same restricted to `candidates` (a superset found earlier with StaticFixturesNear).
+  static std::vector<ObstaclePoint> NearbyAmong(const std::vector<const b2Fixture*>& candidates,
+                                                Vec2 p, double radius);
+  // Static fixtures whose bounding boxes come within `radius` of p, in tree order.
+  std::vector<const b2Fixture*> StaticFixturesNear(Vec2 p, double radius) const;
 
   // Marks every cell that static geometry covers as occupied, the rest free.
   OccupancyGrid Rasterize(double resolution, double margin) const;

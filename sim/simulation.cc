@@ -2,6 +2,7 @@
 // Source: dsloc determinism rules; Box2D fixed-step integration.
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,7 +12,8 @@ Simulation::Simulation(const SimConfig& config)
     : hz_(config.physics_hz),
       dt_(1.0 / config.physics_hz),
       world_(std::make_unique<PhysicsWorld>(config.world, config.bitmap)),
-      crowd_(config.crowd, config.seed) {
+      crowd_(config.crowd, config.seed),
+      force_period_(std::max(1, config.physics_hz / std::max(1, config.crowd.force_hz))) {
   robot_ = std::make_unique<RobotBody>(*world_, config.robot, config.start, config.seed, 0);
   const std::size_t n = config.robot.lasers.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -29,7 +31,7 @@ Simulation::Simulation(const SimConfig& config)
 }
 
 std::vector<ScanEvent> Simulation::Step() {
-  crowd_.Update(*world_, time(), dt_, robot_->TruePose().Translation());
+  crowd_.Update(*world_, time(), robot_->TruePose().Translation(), tick_ % force_period_ == 0);
   robot_->BeforePhysics(dt_);
   world_->Step(dt_);
   ++tick_;

@@ -58,6 +58,7 @@ class Simulation {
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<RobotBody> robot_;
   Crowd crowd_;
+  int force_period_;  // ticks between two social-force evaluations
   std::vector<int> periods_;
   std::vector<int> phases_;
 };

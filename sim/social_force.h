@@ -17,7 +17,8 @@ struct SocialForceParams {
   double obstacle_strength = 6.0; // m/s^2
   double obstacle_range = 0.2;    // m
   double group_strength = 1.0;    // m/s^2 per m beyond the group radius
-  double interaction_radius = 3.0;  // m; farther people and obstacles are ignored
+  double interaction_radius = 2.0;  // m; farther people are ignored (force < 2 % of contact)
+  double obstacle_reach = 1.0;      // m; farther obstacles are ignored (force < 0.3 % of contact)
   double max_speed_factor = 1.3;  // speed is capped at factor * desired speed
 };
 
@@ -35,6 +36,14 @@ struct Neighbour {
 Vec2 DrivingAcceleration(Vec2 velocity, Vec2 desired_velocity, const SocialForceParams& p);
 Vec2 PersonRepulsion(Vec2 position, Vec2 velocity, double radius, const Neighbour& other,
                      const SocialForceParams& p);
+// Both sides of one person-person interaction: the exponential is shared, the anisotropy
+// weight is each walker's own. Zero beyond the interaction radius.
+struct PairForce {
+  Vec2 on_first;
+  Vec2 on_second;
+};
+PairForce MutualRepulsion(const Neighbour& first, const Neighbour& second,
+                          const SocialForceParams& p);
 Vec2 ObstacleRepulsion(Vec2 position, double radius, Vec2 obstacle_point, double distance,
                        const SocialForceParams& p);
 

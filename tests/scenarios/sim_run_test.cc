@@ -36,7 +36,7 @@ TEST(SimRun, DifferentSeedsDiffer) {
 // say why in the commit.
 TEST(SimRun, GoldenTraceHash) {
   const SimRunSummary r = RunSim(HallWalk(10.0));
-  EXPECT_EQ(HexDigest(r.trace_hash), "19837144a92a5d6f") << "trace hash is " << HexDigest(r.trace_hash);
+  EXPECT_EQ(HexDigest(r.trace_hash), "a3a72eed4b4720c3") << "trace hash is " << HexDigest(r.trace_hash);
 }
 
 TEST(SimRun, PeopleAreSeenAndOdometryDrifts) {

@@ -18,7 +18,7 @@ struct Scene {
   void Run(double seconds, Vec2 robot = {-50, -50}) {
     const double dt = 0.01;
     for (int i = 0; i < static_cast<int>(std::lround(seconds / dt)); ++i) {
-      crowd.Update(world, time, dt, robot);
+      crowd.Update(world, time, robot, i % 2 == 0);
       world.Step(dt);
       time += dt;
     }
