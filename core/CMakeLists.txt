@@ -2,12 +2,22 @@
 add_library(dsloc_core STATIC)
 target_sources(dsloc_core PRIVATE
   distance_field.cc
+  feature_map.cc
+  motion_model.cc
   occupancy_grid.cc
+  particle_filter.cc
   random.cc
   ray_cast_exact.cc
   ray_cast_marching.cc
   ray_cast_strip_table.cc
   ray_caster.cc
+  resampling.cc
+  sample_init.cc
+  scan_lines.cc
+  similarity_asf.cc
+  similarity_baselines.cc
+  similarity_risf.cc
+  status_measures.cc
 )
 target_include_directories(dsloc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc

@@ -1,11 +1,18 @@
 dsloc_add_test(dsloc_core_tests
   SOURCES
+    central_claim_test.cc
+    feature_map_test.cc
+    motion_model_test.cc
     occupancy_grid_test.cc
+    particle_filter_test.cc
     pose2_test.cc
     random_test.cc
     ray_cast_exact_test.cc
     ray_cast_marching_test.cc
     ray_cast_strip_table_test.cc
+    resampling_test.cc
+    similarity_test.cc
+    status_measures_test.cc
   LIBS dsloc_core)
 
 add_subdirectory(io)

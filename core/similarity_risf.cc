@@ -1,0 +1,36 @@
+// RISF, the range image similarity function, eq. (2)-(3).
+// Source: Lee & Chung (2006) Sec. II-A.
+#include "core/similarity_risf.h"
+
+#include <cmath>
+#include <limits>
+
+namespace dsloc {
+
+double RisfScanDist(const LaserScan& scan, std::size_t i) {
+  const double r = scan.ranges[i];
+  if (r == kNoReturn) return scan.range_max;
+  if (scan.IsValid(i)) return r;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<double> Risf::Score(const Observation& obs,
+                                const std::vector<Pose2>& sensor_poses) const {
+  const std::size_t beams = obs.scan.ranges.size();
+  std::vector<double> scan_dist(beams);
+  for (std::size_t j = 0; j < beams; ++j) scan_dist[j] = RisfScanDist(obs.scan, j);
+  const std::vector<double> ref = caster_.ScanBatch(sensor_poses, obs.fan);
+  std::vector<double> out(sensor_poses.size(), 0.0);
+  for (std::size_t i = 0; i < sensor_poses.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < beams; ++j) {
+      if (std::isnan(scan_dist[j])) continue;
+      const double ref_prime = std::min(ref[i * beams + j], obs.scan.range_max);  // eq. (2)
+      sum += 1.0 / std::max(std::abs(scan_dist[j] - ref_prime), p_.floor);        // eq. (3)
+    }
+    out[i] = sum;
+  }
+  return out;
+}
+
+}  // namespace dsloc

@@ -1,0 +1,83 @@
+// The status measures that feed the localization Petri net.
+// Source: Lee & Chung (2006) Sec. III-B..E, eq. (5)-(7).
+#include "core/status_measures.h"
+
+#include <cmath>
+
+namespace dsloc {
+namespace {
+
+// Relative range errors of the usable beams.
+std::vector<double> RelativeErrors(const LaserScan& scan, const std::vector<double>& ref) {
+  std::vector<double> out;
+  const std::size_t n = std::min(scan.ranges.size(), ref.size());
+  for (std::size_t j = 0; j < n; ++j) {
+    const double z = scan.ranges[j];
+    const bool no_return = z == kNoReturn;
+    if (!no_return && !scan.IsValid(j)) continue;
+    const double zz = no_return ? scan.range_max : z;
+    const double rr = std::min(ref[j], scan.range_max);
+    out.push_back(std::abs(zz - rr) / std::max(rr, 1e-9));
+  }
+  return out;
+}
+
+}  // namespace
+
+double SampleVariance(const SampleSet& samples) {
+  if (samples.empty()) return 0.0;
+  const double n = static_cast<double>(samples.size());
+  double mx = 0.0, my = 0.0;
+  for (const Sample& s : samples) {
+    mx += s.pose.x;
+    my += s.pose.y;
+  }
+  mx /= n;
+  my /= n;
+  double v = 0.0;
+  for (const Sample& s : samples) {
+    v += (s.pose.x - mx) * (s.pose.x - mx) + (s.pose.y - my) * (s.pose.y - my);
+  }
+  return v / n;  // eq. (7)
+}
+
+double ReliabilityPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
+  const std::vector<double> e = RelativeErrors(scan, ref);
+  if (e.empty()) return 0.0;
+  std::size_t good = 0;
+  for (double x : e) good += x < fraction ? 1 : 0;
+  return 100.0 * static_cast<double>(good) / static_cast<double>(e.size());
+}
+
+double CorruptionPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
+  const std::vector<double> e = RelativeErrors(scan, ref);
+  if (e.empty()) return 0.0;
+  std::size_t bad = 0;
+  for (double x : e) bad += x > fraction ? 1 : 0;
+  return 100.0 * static_cast<double>(bad) / static_cast<double>(e.size());
+}
+
+bool IsPolygonal(bool has_feature_map, const std::vector<ScanLine>& lines,
+                 double angular_resolution_deg, const HoughParams& p) {
+  if (!has_feature_map) return false;
+  for (const ScanLine& l : lines) {
+    if (PassesVoteTest(l, angular_resolution_deg, p) &&
+        PassesLengthTest(l, angular_resolution_deg, p)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+StatusReport EvaluateStatus(double variance_m2, double reliability_percent,
+                            double corruption_percent, bool polygonal, const StatusThresholds& t) {
+  return {variance_m2,
+          reliability_percent,
+          corruption_percent,
+          polygonal,
+          variance_m2 > t.variance_m2,
+          reliability_percent >= t.reliability_percent,
+          corruption_percent > t.corruption_percent};
+}
+
+}  // namespace dsloc
