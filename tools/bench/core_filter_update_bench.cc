@@ -1,0 +1,66 @@
+// Benchmark: one full filter update (1000 samples x 181 beams) per similarity and ray caster.
+// Source: issue 3 performance bar (RISF update <= 4 ms on one core; ratio to the RM baseline).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/particle_filter.h"
+#include "core/ray_caster.h"
+#include "core/sample_init.h"
+#include "tests/support/synthetic_hall.h"
+#include "tests/support/synthetic_scan.h"
+#include "tools/bench/core_bench_support.h"
+
+namespace dsloc {
+namespace {
+
+const OccupancyGrid& Hall() {
+  static const OccupancyGrid g = SyntheticHall(0.05);
+  return g;
+}
+const FeatureMap& Features() {
+  static const FeatureMap f = ExtractFeatureMap(Hall());
+  return f;
+}
+
+// Update = similarity over all samples + normalisation (eta), as ParticleFilter::Update does.
+void BM_Update(benchmark::State& state, std::string similarity, std::string caster_name) {
+  const auto caster = MakeRayCaster(caster_name, Hall());
+  const MapContext ctx{Hall(), *caster, &Features()};
+  const auto sim = MakeSimilarity(similarity, ctx);
+  Rng rng(1), noise(2);
+  ParticleFilter f;
+  f.SetSamples(InitUniformFree(Hall(), 1000, rng));
+  const Observation obs = MakeObservation(SimulateScan(Hall(), {5.0, 12.5, 0.3}, 0.01, noise));
+  for (auto _ : state) {
+    const UpdateResult r = f.Update(obs, *sim);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations() * 1000 * 181);
+}
+
+}  // namespace
+}  // namespace dsloc
+
+int main(int argc, char** argv) {
+  const std::pair<const char*, const char*> runs[] = {{"risf", "strip_table"},
+                                                      {"risf", "marching"},
+                                                      {"risf+asf", "strip_table"},
+                                                      {"risf+asf", "marching"},
+                                                      {"risf", "exact"}};
+  for (const auto& [sim, caster] : runs) {
+    benchmark::RegisterBenchmark((std::string("BM_Update/") + sim + "/" + caster).c_str(),
+                                 dsloc::BM_Update, sim, caster)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
+  }
+  benchmark::Initialize(&argc, argv);
+  dsloc::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintRatios(
+      {{"BM_Update/risf/strip_table/min_time:1.000", "BM_Update/risf/marching/min_time:1.000"},
+       {"BM_Update/risf+asf/strip_table/min_time:1.000",
+        "BM_Update/risf+asf/marching/min_time:1.000"}});
+  benchmark::Shutdown();
+  return 0;
+}
