@@ -24,4 +24,5 @@ target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
                       PRIVATE dsloc_warnings)
 
 add_subdirectory(petri)
+add_subdirectory(planning)
 add_subdirectory(io)

@@ -1,18 +1,13 @@
-// A planar body velocity (vx, vy in the body frame, w about z) and acceleration-limited tracking.
-// Source: REP-103 body-frame conventions; simple slew-rate limiting as in ROS velocity smoothers.
+// Drive velocity limits and acceleration-limited tracking of a commanded twist.
+// Source: simple slew-rate limiting as in ROS velocity smoothers.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
-namespace dsloc {
+#include "core/twist.h"
 
-struct Twist {
-  double vx = 0.0;  // m/s, forward
-  double vy = 0.0;  // m/s, left (holonomic robots only)
-  double w = 0.0;   // rad/s, counter-clockwise
-  friend bool operator==(const Twist&, const Twist&) = default;
-};
+namespace dsloc {
 
 struct VelocityLimits {
   double max_linear = 1.0;         // m/s, norm of (vx, vy)

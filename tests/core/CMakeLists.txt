@@ -17,3 +17,4 @@ dsloc_add_test(dsloc_core_tests
 
 add_subdirectory(io)
 add_subdirectory(petri)
+add_subdirectory(planning)

@@ -1,0 +1,6 @@
+dsloc_add_test(dsloc_planning_tests
+  SOURCES
+    grid_planner_test.cc
+    path_follower_test.cc
+    random_explorer_test.cc
+  LIBS dsloc_core)
