@@ -12,3 +12,4 @@ target_sources(dsloc_sim PRIVATE
 )
 target_link_libraries(dsloc_sim PUBLIC dsloc_robots dsloc_core_io box2d::box2d
                       PRIVATE dsloc_warnings)
+add_subdirectory(render)

@@ -6,3 +6,4 @@ dsloc_add_test(dsloc_sim_tests
     robot_body_test.cc
     world_yaml_test.cc
   LIBS dsloc_sim)
+add_subdirectory(render)

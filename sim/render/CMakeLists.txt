@@ -1,0 +1,22 @@
+# dsloc_render: off-screen frames of a run (OSMesa/llvmpipe GL scene, OpenCV text and video).
+# The only target that links GL; nothing below sim/render includes GL headers.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+add_library(dsloc_render STATIC)
+target_sources(dsloc_render PRIVATE
+  frame_pipeline.cc
+  frame_renderer.cc
+  net_categories.cc
+  net_panel.cc
+  osmesa_canvas.cc
+  scene_builder.cc
+  sim_frame_recorder.cc
+  vertex_batch.cc
+  video_file.cc
+  view_overlay.cc
+  world_geometry.cc
+)
+target_link_libraries(dsloc_render
+  PUBLIC dsloc_sim dsloc_core_io opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+         Threads::Threads
+  PRIVATE PkgConfig::OSMESA dsloc_warnings)

@@ -1,0 +1,62 @@
+// Overlapped frame production: the caller's thread renders (GL) into a pool of buffers while a
+// worker thread converts, paints the overlay and hands frames to a sink, strictly in submission
+// order through a bounded queue. Source: dsloc issue 6 (overlap rendering, readback, encoding).
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <thread>
+#include <vector>
+
+#include "sim/render/frame_renderer.h"
+
+namespace dsloc {
+
+// Receives each finished frame (CV_8UC3 BGR, valid only during the call) on the worker thread,
+// with its 0-based submission index, in order.
+using FrameSink = std::function<void(std::int64_t index, const cv::Mat& bgr)>;
+
+class FramePipeline {
+ public:
+  // `depth` frames may be in flight (rendered, not yet consumed); 1 makes it serial.
+  FramePipeline(FrameRenderer& renderer, FrameSink sink, int depth = 3);
+  ~FramePipeline();
+  FramePipeline(const FramePipeline&) = delete;
+  FramePipeline& operator=(const FramePipeline&) = delete;
+
+  // Renders `content` now and queues the rest; blocks while `depth` frames are in flight.
+  // Rethrows the sink's first exception, if any.
+  void Submit(FrameContent content);
+  // Waits until every submitted frame reached the sink; rethrows the sink's first exception.
+  void Finish();
+  std::int64_t submitted() const { return next_index_; }
+
+ private:
+  struct Job {
+    std::int64_t index;
+    int buffer;
+    FrameContent content;
+  };
+  void Work();
+  void RethrowIfFailed();
+
+  FrameRenderer& renderer_;
+  FrameSink sink_;
+  FrameOverlay overlay_;          // used by the worker only
+  std::vector<cv::Mat> buffers_;  // BGRA render targets
+  std::mutex mu_;
+  std::condition_variable changed_;
+  std::deque<int> free_;
+  std::deque<Job> jobs_;
+  bool closing_ = false;
+  std::exception_ptr error_;
+  std::int64_t next_index_ = 0;
+  std::thread worker_;
+};
+
+}  // namespace dsloc

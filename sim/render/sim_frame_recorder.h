@@ -1,0 +1,37 @@
+// Builds FrameContent from a running Simulation by observing it (const access only): robot,
+// people, the latest scan of each laser, true and odometry poses with trails. The localizer's
+// fields (particles, estimate, marking, measures) stay empty. Source: dsloc issue 6.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/render/frame_content.h"
+#include "sim/simulation.h"
+
+namespace dsloc {
+
+class SimFrameRecorder {
+ public:
+  SimFrameRecorder(const PhysicsWorld& world, const RobotDescription& robot, std::uint64_t seed,
+                   std::string title);
+
+  // Keeps the scan as the latest of its laser (call for every ScanEvent a Step returns).
+  void OnScan(const ScanEvent& e);
+  // The frame at the current state; also extends the trails.
+  FrameContent Frame(const RobotBody& robot, const Crowd& crowd, double time);
+  const std::shared_ptr<const WorldGeometry>& world() const { return world_; }
+
+ private:
+  std::shared_ptr<const WorldGeometry> world_;
+  RobotDescription robot_;
+  std::uint64_t seed_;
+  std::string title_;
+  std::vector<ScanDraw> latest_;        // by laser index
+  std::vector<std::uint8_t> has_scan_;  // by laser index
+  std::vector<Vec2> true_trail_, odometry_trail_;
+};
+
+}  // namespace dsloc

@@ -1,0 +1,47 @@
+// An MP4 (or MKV/AVI) file written through OpenCV's VideoWriter with the FFmpeg backend, into a
+// temporary name beside the target that is renamed on Commit, so a failed run never leaves a
+// partial file in place of an existing one. Source: OpenCV videoio (cv::VideoWriter, CAP_FFMPEG).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace dsloc {
+
+struct VideoSpec {
+  std::string path;            // .mp4, .m4v, .mov, .mkv or .avi
+  std::string codec = "mp4v";  // mp4v, avc1 (H.264 when FFmpeg has an encoder) or mjpg
+  double fps = 30.0;
+  int width = 1280, height = 720;
+};
+
+// Empty when `spec` names a known container and codec, a positive finite fps and a valid size;
+// else the reason (checked before any simulation work).
+std::string VideoSpecProblem(const VideoSpec& spec);
+
+class VideoFile {
+ public:
+  // Opens the temporary file; throws InputError when the spec is bad or the encoder cannot open.
+  explicit VideoFile(const VideoSpec& spec);
+  ~VideoFile();  // removes the temporary file unless committed
+  VideoFile(const VideoFile&) = delete;
+  VideoFile& operator=(const VideoFile&) = delete;
+
+  void Write(const cv::Mat& bgr);  // CV_8UC3, the spec's size
+  // Closes the encoder and renames the temporary file onto the target path.
+  void Commit();
+  std::int64_t frames() const { return frames_; }
+  const std::string& temporary_path() const { return temp_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  VideoSpec spec_;
+  std::string temp_;
+  std::int64_t frames_ = 0;
+  bool committed_ = false;
+};
+
+}  // namespace dsloc
