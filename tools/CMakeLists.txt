@@ -3,11 +3,13 @@ add_executable(dsloc)
 target_sources(dsloc PRIVATE
   cli_common.cc
   cmd_net.cc
+  cmd_render.cc
   cmd_sim.cc
   main.cc
+  render_run.cc
 )
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dsloc PRIVATE dsloc_scenarios CLI11::CLI11 dsloc_warnings)
+target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_render CLI11::CLI11 dsloc_warnings)
 
 if(DSLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

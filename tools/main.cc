@@ -8,6 +8,7 @@
 #include "core/io/input_error.h"
 #include "tools/cli_common.h"
 #include "tools/cmd_net.h"
+#include "tools/cmd_render.h"
 #include "tools/cmd_sim.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = dsloc::cli::kExitOk;
   dsloc::cli::AddSimCommand(app, exit_code);
+  dsloc::cli::AddRenderCommand(app, exit_code);
   dsloc::cli::AddNetCommand(app, exit_code);
   try {
     app.parse(argc, argv);

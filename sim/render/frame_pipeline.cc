@@ -9,12 +9,10 @@
 namespace dsloc {
 
 FramePipeline::FramePipeline(FrameRenderer& renderer, FrameSink sink, int depth)
-    : renderer_(renderer),
-      sink_(std::move(sink)),
-      overlay_(renderer.width(), renderer.height(), renderer.categories()) {
+    : renderer_(renderer), sink_(std::move(sink)) {
   const int n = std::max(1, depth);
   for (int i = 0; i < n; ++i) {
-    buffers_.emplace_back(renderer.height(), renderer.width(), CV_8UC4);
+    buffers_.emplace_back(renderer.height(), renderer.width(), CV_8UC3);
     free_.push_back(i);
   }
   worker_ = std::thread([this] { Work(); });
@@ -33,7 +31,7 @@ void FramePipeline::RethrowIfFailed() {
   if (error_) std::rethrow_exception(error_);
 }
 
-void FramePipeline::Submit(FrameContent content) {
+void FramePipeline::Submit(const FrameContent& content) {
   int buffer = -1;
   {
     std::unique_lock<std::mutex> lock(mu_);
@@ -43,10 +41,13 @@ void FramePipeline::Submit(FrameContent content) {
     free_.pop_front();
   }
   // The buffer is ours alone until the worker gives it back.
-  renderer_.RenderScene(content, buffers_[static_cast<std::size_t>(buffer)]);
+  cv::Mat& frame = buffers_[static_cast<std::size_t>(buffer)];
+  renderer_.RenderScene(content, bgra_);
+  cv::cvtColor(bgra_, frame, cv::COLOR_BGRA2BGR);
+  renderer_.overlay().Paint(content, frame);
   {
     std::lock_guard<std::mutex> lock(mu_);
-    jobs_.push_back({next_index_++, buffer, std::move(content)});
+    jobs_.push_back({next_index_++, buffer});
   }
   changed_.notify_all();
 }
@@ -59,7 +60,6 @@ void FramePipeline::Finish() {
 }
 
 void FramePipeline::Work() {
-  cv::Mat bgr;
   for (;;) {
     Job job;
     {
@@ -76,9 +76,7 @@ void FramePipeline::Work() {
     }
     if (!failed) {
       try {
-        cv::cvtColor(buffers_[static_cast<std::size_t>(job.buffer)], bgr, cv::COLOR_BGRA2BGR);
-        overlay_.Paint(job.content, bgr);
-        sink_(job.index, bgr);
+        sink_(job.index, buffers_[static_cast<std::size_t>(job.buffer)]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu_);
         if (!error_) error_ = std::current_exception();

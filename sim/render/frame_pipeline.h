@@ -1,5 +1,5 @@
-// Overlapped frame production: the caller's thread renders (GL) into a pool of buffers while a
-// worker thread converts, paints the overlay and hands frames to a sink, strictly in submission
+// Overlapped frame production: the caller's thread renders (GL scene, read-back, overlay) into a
+// pool of frames while a worker thread hands them to a sink (the encoder), strictly in submission
 // order through a bounded queue. Source: dsloc issue 6 (overlap rendering, readback, encoding).
 #pragma once
 
@@ -29,9 +29,9 @@ class FramePipeline {
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
 
-  // Renders `content` now and queues the rest; blocks while `depth` frames are in flight.
+  // Renders `content` now and queues the frame; blocks while `depth` frames are in flight.
   // Rethrows the sink's first exception, if any.
-  void Submit(FrameContent content);
+  void Submit(const FrameContent& content);
   // Waits until every submitted frame reached the sink; rethrows the sink's first exception.
   void Finish();
   std::int64_t submitted() const { return next_index_; }
@@ -40,15 +40,14 @@ class FramePipeline {
   struct Job {
     std::int64_t index;
     int buffer;
-    FrameContent content;
   };
   void Work();
   void RethrowIfFailed();
 
   FrameRenderer& renderer_;
   FrameSink sink_;
-  FrameOverlay overlay_;          // used by the worker only
-  std::vector<cv::Mat> buffers_;  // BGRA render targets
+  cv::Mat bgra_;                  // GL target, render thread only
+  std::vector<cv::Mat> buffers_;  // finished BGR frames
   std::mutex mu_;
   std::condition_variable changed_;
   std::deque<int> free_;

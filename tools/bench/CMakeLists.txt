@@ -12,3 +12,6 @@ dsloc_add_benchmark(core_ray_cast_bench SOURCES core_ray_cast_bench.cc LIBS dslo
 dsloc_add_benchmark(dsloc_sim_bench SOURCES sim_bench.cc LIBS dsloc_sim)
 target_compile_definitions(dsloc_sim_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dsloc_add_benchmark(core_filter_update_bench SOURCES core_filter_update_bench.cc LIBS dsloc_core)
+
+dsloc_add_benchmark(render_bench SOURCES render_bench.cc LIBS dsloc_render)
+target_compile_definitions(render_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,37 @@
+// Runs a scenario's simulation exactly as RunSim does and hands out a frame at each video frame
+// time, by observing the Simulation (never mutating it): the trace hash does not depend on
+// rendering. Source: dsloc issue 6 (video time follows simulation time).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "scenarios/sim_scenario.h"
+#include "sim/render/frame_content.h"
+
+namespace dsloc::cli {
+
+// Frame k shows the state at the first tick whose time is >= k / fps.
+struct FrameSchedule {
+  double fps = 30.0;
+  std::int64_t frames = 0;        // frames 0 .. frames-1
+  std::optional<double> only_at;  // a single frame at this time (s); the run stops after it
+};
+
+// A video of the whole run: round(duration * fps) frames (60 s at 30 fps = 1800).
+FrameSchedule VideoSchedule(double duration, double fps);
+FrameSchedule SnapshotSchedule(double time);
+
+struct FramedRunSummary {
+  std::int64_t ticks = 0;
+  std::int64_t frames = 0;
+  std::uint64_t trace_hash = 0;  // as RunSim's (same scans, same order)
+};
+
+// `on_frame` may be null (no frames built at all).
+using FrameCallback = std::function<void(std::int64_t index, FrameContent content)>;
+FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule& schedule,
+                               const FrameCallback& on_frame);
+
+}  // namespace dsloc::cli
