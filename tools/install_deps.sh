@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpugixml-dev
+  libosmesa6-dev
 )
 
 missing=()

@@ -32,6 +32,10 @@ struct VideoFile::Impl {
 };
 
 std::string VideoSpecProblem(const VideoSpec& spec) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(spec.path, ec)) {
+    return "cannot write " + spec.path + ": it is a folder, not a video file";
+  }
   const std::string ext = std::filesystem::path(spec.path).extension().string();
   bool known = false;
   for (const char* c : kContainers) known = known || ext == c;
