@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,9 @@ struct OsmesaCanvas::Impl {
 };
 
 OsmesaCanvas::OsmesaCanvas(int width, int height) : impl_(std::make_unique<Impl>()) {
+  // One llvmpipe rasterizer thread unless the user says otherwise: the frame pipeline's encoder
+  // needs the other core (measured on 2 cores: 105-121 fps with 0-1 threads, 70 with 2).
+  ::setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   impl_->width = width;
   impl_->height = height;
   const int attribs[] = {OSMESA_FORMAT,

@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -21,7 +23,6 @@
 #include "sim/world_yaml.h"
 
 namespace dsloc {
-namespace {
 
 constexpr int kW = 1280, kH = 720, kFrames = 90;
 
@@ -73,6 +74,8 @@ const std::vector<FrameContent>& Contents() {
   }();
   return contents;
 }
+
+namespace {
 
 std::string TempVideo() {
   return (std::filesystem::temp_directory_path() /
@@ -159,4 +162,14 @@ BENCHMARK(BM_RenderEncodePipelined)->Arg(3)->Unit(benchmark::kMillisecond)->UseR
 }  // namespace
 }  // namespace dsloc
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // DSLOC_RENDER_BENCH_PNG=file.png writes one of the measured frames, to see what is drawn.
+  if (const char* png = std::getenv("DSLOC_RENDER_BENCH_PNG")) {
+    dsloc::FrameRenderer r(dsloc::kW, dsloc::kH);
+    cv::imwrite(png, r.Render(dsloc::Contents()[45]));
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
