@@ -1,6 +1,7 @@
 # dsloc_core: the localization library (no Box2D, no GL, no file formats, no clock).
 add_library(dsloc_core STATIC)
 target_sources(dsloc_core PRIVATE
+  discrete_status_localizer.cc
   distance_field.cc
   feature_map.cc
   motion_model.cc

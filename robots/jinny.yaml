@@ -14,4 +14,4 @@ odometry:
   encoder_ticks_per_rev: 8192
 lasers:
   - {name: front, pose: [0.25, 0.0, 0.0], height: 0.35, fov_deg: 180, resolution_deg: 1.0,
-     range_min: 0.02, range_max: 30.0, noise_sd: 0.015, dropout: 0.002, rate_hz: 10}
+     range_min: 0.02, range_max: 8.0, noise_sd: 0.01, dropout: 0.002, rate_hz: 10}

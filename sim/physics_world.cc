@@ -130,7 +130,7 @@ PhysicsWorld::PhysicsWorld(const WorldDescription& d, const std::optional<Occupa
     fd.userData = Tag({BodyKind::kStatic, -1, p.height});
     ground_->CreateFixture(&fd);
   }
-  for (const Arc& a : d.arcs) {
+  for (const CurvedWall& a : d.arcs) {
     const double span = a.to - a.from;
     const int n = std::max(2, static_cast<int>(std::ceil(span * a.radius / 0.15)));
     for (int i = 0; i < n; ++i) {

@@ -42,7 +42,7 @@ struct Polygon {
 };
 
 // A curved exhibit or wall: an arc of a circle, built from short boxes.
-struct Arc {
+struct CurvedWall {
   Vec2 center;
   double radius = 1.0;
   double from = 0.0, to = 3.14159265358979323846;  // rad
@@ -56,7 +56,7 @@ struct WorldDescription {
   std::vector<Box> boxes;
   std::vector<Circle> circles;
   std::vector<Polygon> polygons;
-  std::vector<Arc> arcs;
+  std::vector<CurvedWall> arcs;
   std::string bitmap_yaml;       // a map_server map turned into chain shapes (optional)
   double bitmap_height = 2.5;
 };

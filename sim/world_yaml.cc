@@ -63,8 +63,8 @@ Polygon ReadPolygon(YamlMap m) {
   return p;
 }
 
-Arc ReadArc(YamlMap m) {
-  Arc a;
+CurvedWall ReadArc(YamlMap m) {
+  CurvedWall a;
   a.center = m.Point("center");
   a.radius = m.Number("radius", Range::Positive());
   a.from = m.Number("from_deg", Range::Between(-720, 720)) * kDeg;

@@ -4,11 +4,13 @@ target_sources(dsloc PRIVATE
   cli_common.cc
   cmd_net.cc
   cmd_render.cc
+  cmd_run.cc
   cmd_sim.cc
   main.cc
   render_run.cc
 )
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_render CLI11::CLI11 dsloc_warnings)
 
 if(DSLOC_BUILD_BENCHMARKS)

@@ -8,6 +8,7 @@
 #include "core/io/input_error.h"
 #include "tools/cli_common.h"
 #include "tools/cmd_net.h"
+#include "tools/cmd_run.h"
 #include "tools/cmd_render.h"
 #include "tools/cmd_sim.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   dsloc::cli::AddSimCommand(app, exit_code);
   dsloc::cli::AddRenderCommand(app, exit_code);
   dsloc::cli::AddNetCommand(app, exit_code);
+  dsloc::cli::AddRunCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -227,6 +227,22 @@ std::vector<Vec2> YamlMap::Points(const std::string& key, std::size_t min_count)
   return out;
 }
 
+std::vector<std::string> YamlMap::Strings(const std::string& key, std::size_t min_count) {
+  const YAML::Node node = Get(key);
+  if (!node.IsSequence() || node.size() < min_count) {
+    Fail(key, "a list of at least " + std::to_string(min_count) + " names");
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar() || node[i].Scalar().empty()) {
+      throw InputError(file_ + ":" + Mark(node[i]) + KeyPath(key + "[" + std::to_string(i) + "]") +
+                       ": expected a name, got " + Show(node[i]));
+    }
+    out.push_back(node[i].Scalar());
+  }
+  return out;
+}
+
 YamlMap YamlMap::Map(const std::string& key) { return YamlMap(Get(key), file_, KeyPath(key)); }
 
 std::vector<YamlMap> YamlMap::MapList(const std::string& key) {

@@ -52,6 +52,8 @@ class YamlMap {
   // A fixed-length list of numbers, e.g. a point [x, y] or a pose [x, y, theta_deg].
   std::vector<double> Numbers(const std::string& key, std::size_t n, Range r = Range::Any());
   Vec2 Point(const std::string& key, Range r = Range::Any());
+  // A list of at least min_count non-empty strings.
+  std::vector<std::string> Strings(const std::string& key, std::size_t min_count);
   std::vector<Vec2> Points(const std::string& key, std::size_t min_count);
   YamlMap Map(const std::string& key);
   std::vector<YamlMap> MapList(const std::string& key);  // missing key -> empty list

@@ -33,10 +33,10 @@ TEST(SimRun, DifferentSeedsDiffer) {
 
 // The golden hash pins the whole pipeline (Box2D stepping, social forces, odometry, LRF noise).
 // A change that alters it changes every user's recorded traces: update it only on purpose, and
-// say why in the commit.
+// say why in the commit. (Changed when Jinny's laser moved to the LMS200's 8 m mode.)
 TEST(SimRun, GoldenTraceHash) {
   const SimRunSummary r = RunSim(HallWalk(10.0));
-  EXPECT_EQ(HexDigest(r.trace_hash), "a3a72eed4b4720c3") << "trace hash is " << HexDigest(r.trace_hash);
+  EXPECT_EQ(HexDigest(r.trace_hash), "efce25f9b89d847d") << "trace hash is " << HexDigest(r.trace_hash);
 }
 
 TEST(SimRun, PeopleAreSeenAndOdometryDrifts) {

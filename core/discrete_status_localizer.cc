@@ -1,0 +1,273 @@
+// The integrated discrete-status localizer.
+// Source: Lee & Chung (2006) Sec. III (status measures, Petri-net-based action selection).
+#include "core/discrete_status_localizer.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/petri/localization_net.h"
+#include "core/resampling.h"
+#include "core/sample_init.h"
+
+namespace dsloc {
+namespace {
+
+// Every k-th beam of the scan, k chosen so that at most `beams` remain (0 = all beams).
+LaserScan EvenlySpreadBeams(const LaserScan& scan, int beams) {
+  const int n = static_cast<int>(scan.ranges.size());
+  if (beams <= 0 || beams >= n) return scan;
+  const int step = (n - 1) / std::max(1, beams - 1);
+  LaserScan out = scan;
+  out.angle_increment = scan.angle_increment * step;
+  out.ranges.clear();
+  for (int i = 0; i < n; i += step) out.ranges.push_back(scan.ranges[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+BeamFan FanOf(const LaserScan& scan) {
+  return {scan.angle_min, scan.angle_increment, static_cast<int>(scan.ranges.size()),
+          scan.range_max};
+}
+
+// The scan with every beam blanked (NaN: not a sensor element) where neither the reading nor the
+// reference has a return within range_max: such a pair agrees whatever the pose, so it says
+// nothing about reliability or corruption.
+LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref) {
+  LaserScan out = scan;
+  for (std::size_t j = 0; j < out.ranges.size() && j < ref.size(); ++j) {
+    const bool no_reading = !std::isfinite(out.ranges[j]) || out.ranges[j] > out.range_max;
+    const bool no_reference = !std::isfinite(ref[j]) || ref[j] > out.range_max;
+    if (no_reading && no_reference && !std::isnan(out.ranges[j])) {
+      out.ranges[j] = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
+  int usable = 0, longer = 0;
+  for (std::size_t j = 0; j < scan.ranges.size() && j < ref.size(); ++j) {
+    const double r = scan.ranges[j];
+    if (std::isnan(r) || (std::isfinite(r) && r < scan.range_min)) continue;
+    const double measured = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
+    const double expected = std::isfinite(ref[j]) ? std::min(ref[j], scan.range_max) : scan.range_max;
+    ++usable;
+    if (measured > expected * (1.0 + fraction)) ++longer;
+  }
+  return usable > 0 ? 100.0 * longer / usable : 0.0;
+}
+
+const char* ToString(SensorUpdate u) {
+  switch (u) {
+    case SensorUpdate::kRisfAsf: return "risf+asf";
+    case SensorUpdate::kRisf: return "risf";
+    case SensorUpdate::kSkip: return "skip";
+  }
+  return "?";
+}
+const char* ToString(Behaviour b) {
+  return b == Behaviour::kPathTracking ? "path_tracking" : "random_motion";
+}
+const char* ToString(PositionSource s) {
+  switch (s) {
+    case PositionSource::kInitial: return "initial";
+    case PositionSource::kOdometry: return "odometry";
+    case PositionSource::kLocalizer: return "localizer";
+    case PositionSource::kUnknown: return "unknown";
+  }
+  return "?";
+}
+
+DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
+                                                 std::optional<FeatureMap> features, PetriNet net,
+                                                 Marking initial, const LocalizerParams& params,
+                                                 std::uint64_t seed,
+                                                 std::optional<Pose2> initial_pose)
+    : map_(map),
+      features_(std::move(features)),
+      params_(params),
+      caster_(MakeRayCaster(params.ray_caster, map_)),
+      exact_caster_(MakeRayCaster("exact", map_)),
+      net_(std::move(net), std::move(initial)),
+      filter_(FilterParams{params.counts, params.laser_in_base}),
+      motion_rng_(Rng::Stream(seed, "localizer/motion")),
+      resample_rng_(Rng::Stream(seed, "localizer/resample")),
+      init_rng_(Rng::Stream(seed, "localizer/init")) {
+  const MapContext ctx{map_, *caster_, features_ ? &*features_ : nullptr};
+  risf_ = MakeSimilarity("risf", ctx, params.similarity);
+  if (features_) risf_asf_ = MakeSimilarity("risf+asf", ctx, params.similarity);
+  if (initial_pose) {
+    filter_.SetSamples(InitGaussian(*initial_pose, params.initial_sd_xy, params.initial_sd_theta,
+                                    params.counts.local_samples, init_rng_));
+    dead_reckoning_ = initial_pose;
+    net_.HandleEvent(net_event::kInitialPose);
+  } else {
+    filter_.SetSamples(InitUniformFree(map_, params.counts.global_samples, init_rng_));
+  }
+  net_.Settle();
+}
+
+DiscreteStatusLocalizer::~DiscreteStatusLocalizer() = default;
+
+std::vector<double> DiscreteStatusLocalizer::ReferenceRanges(const Pose2& base,
+                                                             const LaserScan& scan) const {
+  return exact_caster_->Scan(base * params_.laser_in_base, FanOf(scan));
+}
+
+void DiscreteStatusLocalizer::FireSituation(std::string_view yes, std::string_view no,
+                                            bool condition) {
+  net_.HandleEvent(condition ? yes : no);
+}
+
+bool DiscreteStatusLocalizer::DueForUpdate(const Pose2& odometry) const {
+  if (!updated_at_odometry_) return true;
+  const Pose2 moved = Between(*updated_at_odometry_, odometry);
+  return moved.Translation().Norm() >= params_.update_min_translation ||
+         std::abs(moved.theta) >= params_.update_min_rotation ||
+         scans_since_update_ + 1 >= params_.update_every_scans;
+}
+
+// eq. (1): w_i <- eta w_i p(o | s_i, m), then low-variance resampling when the effective sample
+// size is low or the adaptive sample count changes; resampled samples are roughened.
+bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Similarity& sim) {
+  SampleSet samples = filter_.samples();
+  const std::vector<double> scores = sim.Score(obs, filter_.SensorPoses());
+  std::vector<double> combined(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) combined[i] = samples[i].weight * scores[i];
+  const NormalizedWeights w = Normalize(combined);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].weight = w.weights[i];
+  filter_.SetSamples(samples);
+  const double n = static_cast<double>(samples.size());
+  const int wanted = AdaptiveSampleCount(SampleVariance(samples), params_.counts);
+  if (EffectiveSampleSize(w.weights) >= params_.resample_ess_fraction * n &&
+      wanted == static_cast<int>(samples.size())) {
+    return w.degenerate;
+  }
+  filter_.Resample(resample_rng_);
+  if (params_.roughening_xy > 0.0 || params_.roughening_theta > 0.0) {
+    SampleSet rough = filter_.samples();
+    for (Sample& q : rough) {
+      q.pose = {q.pose.x + resample_rng_.Normal(0.0, params_.roughening_xy),
+                q.pose.y + resample_rng_.Normal(0.0, params_.roughening_xy),
+                NormalizeAngle(q.pose.theta + resample_rng_.Normal(0.0, params_.roughening_theta))};
+    }
+    filter_.SetSamples(std::move(rough));
+  }
+  return w.degenerate;
+}
+
+void DiscreteStatusLocalizer::Respread() {
+  filter_.SetSamples(InitUniformFree(map_, params_.counts.global_samples, init_rng_));
+  lost_count_ = 0;
+  updated_at_odometry_.reset();
+}
+
+LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const LaserScan& scan) {
+  LocalizerStep step;
+  const StatusThresholds& th = params_.thresholds;
+  // Prediction: move every sample (and the dead-reckoning pose) by the odometry increment.
+  if (last_odometry_) {
+    filter_.Predict(*last_odometry_, odometry, params_.motion, motion_rng_);
+    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * Between(*last_odometry_, odometry);
+  }
+  last_odometry_ = odometry;
+
+  // Situation events known before the update: geometry (t1/t2, eq. (5)-(6)) and dynamics
+  // (t3/t4, corruption ratio against the dead-reckoning pose, Sec. III-E). While the position
+  // is unknown (P17) there is no dead-reckoning pose: the ratio is undefined (NaN). A random
+  // sample as reference would call every scene dynamic and stop the global search for good.
+  const Observation full = MakeObservation(scan, params_.hough);
+  const double res_deg = std::abs(scan.angle_increment) * 180.0 / std::numbers::pi;
+  step.status.polygonal = IsPolygonal(features_.has_value(), full.lines, res_deg, params_.hough);
+  FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
+  step.status.corruption_percent = std::numeric_limits<double>::quiet_NaN();
+  if (dead_reckoning_) {
+    const std::vector<double> ref = ReferenceRanges(*dead_reckoning_, scan);
+    step.status.corruption_percent =
+        CorruptionPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+    step.status.dynamic = step.status.corruption_percent > th.corruption_percent;
+    FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
+  } else {
+    // No position, no evidence of people: the environment counts as static again (t3), or the
+    // net would skip every update (P11) and never find the robot.
+    step.status.dynamic = false;
+    FireSituation(net_event::kDynamic, net_event::kStatic, false);
+  }
+  net_.Settle();
+
+  // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
+  step.update = net_.Has("P9") ? SensorUpdate::kRisfAsf
+                : net_.Has("P10") ? SensorUpdate::kRisf
+                                  : SensorUpdate::kSkip;
+  if (!params_.status_switching) step.update = SensorUpdate::kRisf;
+  if (step.update == SensorUpdate::kRisfAsf && !risf_asf_) step.update = SensorUpdate::kRisf;
+  if (step.update != SensorUpdate::kSkip && DueForUpdate(odometry)) {
+    Observation obs = full;
+    obs.scan = EvenlySpreadBeams(scan, params_.update_beams);
+    obs.fan = FanOf(obs.scan);
+    const Similarity& sim = step.update == SensorUpdate::kRisfAsf ? *risf_asf_ : *risf_;
+    step.degenerate = WeighAndResample(obs, sim);
+    updated_at_odometry_ = odometry;
+    scans_since_update_ = 0;
+  } else {
+    ++scans_since_update_;
+  }
+
+  // Situation events after the update: v(s) (t5/t6, eq. (7)) and reliability at the best
+  // sample (t7/t8, Sec. III-D).
+  auto measure_after_update = [&] {
+    step.best = filter_.Best().pose;
+    step.status.variance_m2 = SampleVariance(filter_.samples());
+    const std::vector<double> ref = ReferenceRanges(step.best, scan);
+    step.status.reliability_percent =
+        ReliabilityPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+    step.status.global = step.status.variance_m2 > th.variance_m2;
+    step.status.reliable = step.status.reliability_percent >= th.reliability_percent;
+    FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
+    FireSituation(net_event::kReliable, net_event::kNotReliable, step.status.reliable);
+    net_.Settle();
+  };
+  measure_after_update();
+
+  // Beyond the paper: the local estimate keeps failing to explain the scan, and either the scene
+  // is static or beams read through where the map has walls (people only shorten ranges): the
+  // robot is lost (kidnapped, or converged on a look-alike place); spread the samples again so
+  // the net returns to P6/P17.
+  const std::vector<double> ref = ReferenceRanges(step.best, scan);
+  step.long_percent = LongerPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+  const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
+  const bool lost_now = net_.Has("P5") && net_.Has("P8") && (net_.Has("P3") || inconsistent);
+  lost_count_ = lost_now ? lost_count_ + 1 : 0;
+  if (params_.lost_after_updates > 0 && lost_count_ >= params_.lost_after_updates) {
+    Respread();
+    step.respread = true;
+    measure_after_update();
+  }
+
+  // Set 7: where the robot position comes from.
+  step.source = net_.Has("P16")   ? PositionSource::kLocalizer
+                : net_.Has("P15") ? PositionSource::kOdometry
+                : net_.Has("P14") ? PositionSource::kInitial
+                                  : PositionSource::kUnknown;
+  if (!params_.status_switching) step.source = PositionSource::kLocalizer;
+  switch (step.source) {
+    case PositionSource::kLocalizer:
+      dead_reckoning_ = step.best;
+      break;
+    case PositionSource::kUnknown:
+      dead_reckoning_.reset();
+      break;
+    default:
+      break;  // P14 / P15: keep integrating odometry from the last known position
+  }
+  step.position = dead_reckoning_;
+  step.behaviour = net_.Has("P12") ? Behaviour::kPathTracking : Behaviour::kRandomMotion;
+  step.samples = static_cast<int>(filter_.samples().size());
+  step.marking = net_.marking().MarkedPlaces(net_.net());
+  return step;
+}
+
+}  // namespace dsloc

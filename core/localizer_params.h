@@ -1,0 +1,57 @@
+// Parameters of the discrete-status localizer (filter, sensor models, status thresholds, and the
+// choices dsloc adds beyond the paper). Source: Lee & Chung (2006) Sec. III; DESIGN.md.
+#pragma once
+
+#include <string>
+
+#include "core/motion_model.h"
+#include "core/particle_filter.h"
+#include "core/scan_lines.h"
+#include "core/similarity.h"
+#include "core/status_measures.h"
+
+namespace dsloc {
+
+struct LocalizerParams {
+  StatusThresholds thresholds;  // 30 m^2, 50 %, 50 %, 10 % (the paper's values)
+  SampleCountParams counts;     // 1000 while global, fewer while tracking
+  Pose2 laser_in_base;          // the laser the localizer uses, in base_link
+  MotionModel motion = DiffDriveNoise{0.05, 0.05, 0.05, 0.05};
+  SimilarityParams similarity;
+  HoughParams hough;
+  std::string ray_caster = "marching";
+  // Beams the filter update scores (evenly spread, as AMCL's max_beams); the status measures
+  // always use every beam. 0 = all beams.
+  int update_beams = 61;
+  // false: always update with RISF and publish the best sample (the paper's "without our scheme"
+  // comparison, Fig. 8 dotted line); the net still runs for the record.
+  bool status_switching = true;
+  // Beyond the paper: after this many consecutive scans that are local (P5) and unreliable (P8)
+  // with inconsistent long readings (see above), or local, static (P3) and unreliable, the robot
+  // is taken to be lost (kidnapped, or converged to a look-alike place) and the samples are
+  // spread uniformly again; 0 disables it.
+  int lost_after_updates = 15;
+  // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
+  // robot has moved this far since the last one, or after `update_every_scans` scans; the status
+  // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied
+  // recursively) and the samples are resampled when the effective sample size falls below
+  // `resample_ess_fraction` N or the adaptive count changes.
+  double update_min_translation = 0.10;  // m
+  double update_min_rotation = 0.10;     // rad
+  int update_every_scans = 10;
+  double resample_ess_fraction = 0.5;
+  // Beyond the paper: unmodelled obstacles only shorten ranges. Beams that read more than the
+  // range-error fraction LONGER than the reference cannot come from people; when this percentage
+  // of them is exceeded while tracking, the estimate is counted as inconsistent (lost detector).
+  double inconsistent_long_percent = 10.0;
+  // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",
+  // Gordon et al. 1993) so a robot standing still keeps sample diversity and its estimate keeps
+  // improving instead of freezing on duplicated samples. 0 disables it.
+  double roughening_xy = 0.005;      // m
+  double roughening_theta = 0.002;   // rad
+  // Spread of the initial samples around a given initial pose (P14).
+  double initial_sd_xy = 0.15;     // m
+  double initial_sd_theta = 0.08;  // rad
+};
+
+}  // namespace dsloc

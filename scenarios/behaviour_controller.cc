@@ -1,0 +1,62 @@
+// Behaviours P12 (planned path tracking) and P13 (random motion) as velocity commands.
+// Source: Lee & Chung (2006) Sec. III-C; core/planning.
+#include "scenarios/behaviour_controller.h"
+
+#include <algorithm>
+
+#include "core/planning/free_space.h"
+
+namespace dsloc {
+
+BehaviourController::BehaviourController(const OccupancyGrid& map, const RobotDescription& robot,
+                                         const BehaviourSpec& spec, std::uint64_t seed)
+    : planner_(map, {robot.radius + 0.05, 0.4, 3.0}),
+      explorer_({spec.explore_speed, std::min(0.8, robot.limits.max_angular), robot.radius, 0.6,
+                 8.0, 1.6},
+                Rng::Stream(seed, "behaviour/explorer")),
+      spec_(spec),
+      robot_radius_(robot.radius) {
+  follower_.max_speed = std::min(spec.speed, robot.limits.max_linear);
+  follower_.max_turn = robot.limits.max_angular;
+  follower_.holonomic = robot.drive == DriveType::kOmni;
+}
+
+std::optional<Vec2> BehaviourController::goal() const {
+  if (goals_done_ || spec_.goals.empty()) return std::nullopt;
+  return spec_.goals[goal_index_];
+}
+
+Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& scan,
+                                   const Pose2& laser, double now) {
+  if (step.behaviour == Behaviour::kRandomMotion || !step.position) {
+    path_.clear();
+    return explorer_.Command(scan, laser, now);
+  }
+  const std::optional<Vec2> g = goal();
+  if (!g) return {};  // P12 without goals: stand still (e.g. a guide robot waiting)
+  const Pose2 pose = *step.position;
+  // Replan every 2 s (people move, the estimate moves) or when there is no path.
+  if (path_.empty() || now - planned_at_ > 2.0) {
+    path_ = planner_.Plan(pose.Translation(), *g);
+    planned_at_ = now;
+  }
+  if (path_.empty()) return {0.0, 0.0, 0.3};  // no path from here: turn and try again
+  const FollowCommand c = FollowPath(path_, pose, follower_);
+  if (c.arrived) {
+    path_.clear();
+    ++goal_index_;
+    if (goal_index_ >= spec_.goals.size()) {
+      goal_index_ = 0;
+      goals_done_ = !spec_.loop_goals;
+    }
+    return {};
+  }
+  // People in the way: slow down and stop before touching them.
+  Twist t = c.twist;
+  const double free = FreeDistanceAhead(scan, laser, robot_radius_);
+  const double scale = std::clamp((free - 0.2) / 0.8, 0.0, 1.0);
+  t.vx *= scale;
+  return t;
+}
+
+}  // namespace dsloc

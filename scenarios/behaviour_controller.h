@@ -1,0 +1,39 @@
+// Turns the net's behaviour (P12 planned path tracking, P13 random motion) into velocity
+// commands: A* to the scenario's goals from the published position, pure pursuit along the path,
+// a scan-only wander with obstacle avoidance. Source: Lee & Chung (2006) Sec. III-C; core/planning.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/discrete_status_localizer.h"
+#include "core/planning/grid_planner.h"
+#include "core/planning/path_follower.h"
+#include "core/planning/random_explorer.h"
+#include "robots/robot_description.h"
+#include "scenarios/run_scenario.h"
+
+namespace dsloc {
+
+class BehaviourController {
+ public:
+  BehaviourController(const OccupancyGrid& map, const RobotDescription& robot,
+                      const BehaviourSpec& spec, std::uint64_t seed);
+  // The command after a localizer update at time `now`.
+  Twist Command(const LocalizerStep& step, const LaserScan& scan, const Pose2& laser, double now);
+  const std::vector<Vec2>& path() const { return path_; }
+  std::optional<Vec2> goal() const;
+
+ private:
+  GridPlanner planner_;
+  RandomExplorer explorer_;
+  FollowerParams follower_;
+  BehaviourSpec spec_;
+  double robot_radius_;
+  std::size_t goal_index_ = 0;
+  bool goals_done_ = false;
+  std::vector<Vec2> path_;
+  double planned_at_ = -1e9;
+};
+
+}  // namespace dsloc

@@ -1,0 +1,129 @@
+// The closed loop of a scenario: sim -> localizer -> net -> behaviour -> sim.
+// Source: Lee & Chung (2006) Fig. 2; dsloc determinism rules.
+#include "scenarios/closed_loop.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/io/petri_net_yaml.h"
+#include "scenarios/behaviour_controller.h"
+#include "sim/simulation.h"
+
+namespace dsloc {
+namespace {
+
+std::string Num(double v, int digits) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string PoseJson(const Pose2& p) {
+  return "[" + Num(p.x, 4) + "," + Num(p.y, 4) + "," + Num(p.theta, 4) + "]";
+}
+
+void HashPose(Fnv1a& h, const Pose2& p) {
+  h.AddDouble(p.x);
+  h.AddDouble(p.y);
+  h.AddDouble(p.theta);
+}
+
+}  // namespace
+
+std::string LoopRecordJson(const LoopRecord& r) {
+  const LocalizerStep& s = r.step;
+  std::string marking = "[";
+  for (std::size_t i = 0; i < s.marking.size(); ++i) {
+    marking += (i ? ",\"" : "\"") + s.marking[i] + "\"";
+  }
+  marking += "]";
+  return "{\"tick\":" + std::to_string(r.tick) + ",\"t\":" + Num(r.time, 2) +
+         ",\"marking\":" + marking + ",\"variance_m2\":" + Num(s.status.variance_m2, 3) +
+         ",\"reliability_percent\":" + Num(s.status.reliability_percent, 2) +
+         ",\"corruption_percent\":" + Num(s.status.corruption_percent, 2) +
+         ",\"long_percent\":" + Num(s.long_percent, 2) +
+         ",\"polygonal\":" + (s.status.polygonal ? "true" : "false") + ",\"update\":\"" +
+         ToString(s.update) + "\",\"behaviour\":\"" + ToString(s.behaviour) + "\",\"source\":\"" +
+         ToString(s.source) + "\",\"samples\":" + std::to_string(s.samples) +
+         ",\"best\":" + PoseJson(s.best) +
+         ",\"position\":" + (s.position ? PoseJson(*s.position) : "null") +
+         ",\"true\":" + PoseJson(r.truth) + ",\"odom\":" + PoseJson(r.odometry) +
+         ",\"error_m\":" + (r.update.position_error ? Num(*r.update.position_error, 4) : "null") +
+         ",\"pedestrians\":" + std::to_string(r.pedestrians) +
+         ",\"pedestrian_hits\":" + std::to_string(r.pedestrian_hits) +
+         (s.respread ? ",\"respread\":true" : "") + "}";
+}
+
+RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) {
+  SimConfig config = scenario.sim.config;
+  if (options.seed) config.seed = *options.seed;
+  Simulation sim(config);
+  const OccupancyGrid map = sim.world().Rasterize(scenario.map_resolution, 0.5);
+  std::optional<FeatureMap> features;
+  if (scenario.feature_map) features = ExtractFeatureMap(map);
+  LocalizerParams params = scenario.localizer;
+  if (options.status_switching) params.status_switching = *options.status_switching;
+  LoadedPetriNet net = LoadLocalizationNet();
+  DiscreteStatusLocalizer localizer(
+      map, features, std::move(net.net), std::move(net.initial), params, config.seed,
+      scenario.initial_pose_known ? std::optional<Pose2>(config.start) : std::nullopt);
+  BehaviourController behaviour(map, config.robot, scenario.behaviour, config.seed);
+  const Pose2 laser = config.robot.lasers.front().pose;
+
+  RunResult result;
+  Fnv1a hash;
+  Twist command;
+  const auto total = static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
+  while (sim.tick() < total) {
+    for (const KidnapEvent& k : scenario.kidnaps) {
+      if (sim.tick() == std::llround(k.at * sim.physics_hz())) sim.robot().Teleport(k.to);
+    }
+    sim.Command(scenario.scripted_motion ? scenario.sim.motion.At(sim.time()) : command);
+    for (const ScanEvent& e : sim.Step()) {
+      if (e.laser != 0) continue;  // the localizer uses the first laser
+      LoopRecord r;
+      r.tick = e.tick;
+      r.time = sim.time();
+      r.step = localizer.Update(e.odometry_pose, e.scan.scan);
+      r.truth = e.true_pose;
+      r.odometry = e.odometry_pose;
+      r.pedestrians = sim.crowd().ActiveCount();
+      r.pedestrian_hits = e.scan.stats.pedestrian_hits;
+      UpdateRecord& u = r.update;
+      u.time = r.time;
+      u.marking = r.step.marking;
+      u.variance_m2 = r.step.status.variance_m2;
+      u.reliability_percent = r.step.status.reliability_percent;
+      u.corruption_percent = r.step.status.corruption_percent;
+      if (r.step.position) {
+        u.position_error = Distance(*r.step.position, r.truth);
+        u.position_angle_error = AngleDistance(r.step.position->theta, r.truth.theta);
+        result.max_error = std::max(result.max_error, *u.position_error);
+      }
+      if (!result.first_p16 && r.step.source == PositionSource::kLocalizer) {
+        result.first_p16 = r.time;
+      }
+      hash.AddU64(static_cast<std::uint64_t>(r.tick));
+      for (const auto& p : r.step.marking) hash.AddString(p);
+      HashPose(hash, r.step.best);
+      HashPose(hash, r.truth);
+      HashPose(hash, r.odometry);
+      if (r.step.position) HashPose(hash, *r.step.position);
+      if (!scenario.scripted_motion) {
+        command = behaviour.Command(r.step, e.scan.scan, laser, r.time);
+      }
+      if (options.on_update) options.on_update(r);
+      result.records.push_back(std::move(r));
+    }
+  }
+  result.sim_seconds = sim.time();
+  result.trace_hash = hash.Digest();
+  std::vector<UpdateRecord> updates;
+  updates.reserve(result.records.size());
+  for (const LoopRecord& r : result.records) updates.push_back(r.update);
+  result.checks = CheckExpectations(scenario.expect, updates);
+  return result;
+}
+
+}  // namespace dsloc

@@ -1,0 +1,49 @@
+// The closed loop of a scenario: sim step -> sensors -> localizer -> net -> behaviour -> sim,
+// in integer ticks, deterministic. Records every localizer update and checks the expectations.
+// Source: Lee & Chung (2006) Fig. 2 (localization overview); dsloc determinism rules.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/discrete_status_localizer.h"
+#include "scenarios/run_scenario.h"
+
+namespace dsloc {
+
+// Everything of one localizer update that traces, renders and checks need.
+struct LoopRecord {
+  std::int64_t tick = 0;
+  double time = 0.0;
+  LocalizerStep step;
+  Pose2 truth;
+  Pose2 odometry;
+  int pedestrians = 0;
+  int pedestrian_hits = 0;  // beams that truly hit a person (ground truth)
+  UpdateRecord update;      // the checker's view
+};
+
+struct RunOptions {
+  std::optional<std::uint64_t> seed;
+  std::optional<bool> status_switching;  // override the scenario's
+  std::function<void(const LoopRecord&)> on_update;  // called after every localizer update
+};
+
+struct RunResult {
+  std::vector<LoopRecord> records;
+  std::vector<ExpectationResult> checks;
+  std::uint64_t trace_hash = 0;
+  double sim_seconds = 0.0;
+  double max_error = 0.0;  // m, of the published position while it was known
+  std::optional<double> first_p16;  // s
+};
+
+RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options = {});
+
+// One JSON object per update (JSONL trace line).
+std::string LoopRecordJson(const LoopRecord& r);
+
+}  // namespace dsloc

@@ -1,0 +1,240 @@
+// Scenario expectations: reading, the de-duplicated marking timeline, and the checker.
+// Source: dsloc scenario schema (scenarios/README.md).
+#include "scenarios/expectations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace dsloc {
+namespace {
+
+std::string Fixed(double v, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void ReadWindow(YamlMap& m, double& from, double& until) {
+  if (!m.Has("window")) return;
+  const auto w = m.Numbers("window", 2, Range::NonNegative());
+  if (!(w[1] > w[0])) m.Fail("window", "[from, until] with until > from");
+  from = w[0];
+  until = w[1];
+}
+
+bool Contains(const std::vector<std::string>& marking, const std::vector<std::string>& places) {
+  return std::all_of(places.begin(), places.end(), [&](const std::string& p) {
+    return std::find(marking.begin(), marking.end(), p) != marking.end();
+  });
+}
+
+}  // namespace
+
+std::string FormatMarking(const std::vector<std::string>& marking) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < marking.size(); ++i) s += (i ? "," : "") + marking[i];
+  return s + "]";
+}
+
+Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_places,
+                              const std::vector<std::vector<std::string>>& categories) {
+  Expectations e;
+  for (YamlMap entry : m.MapList("markings")) {
+    MarkingExpectation x;
+    x.where = entry.Where("places");
+    x.places = entry.Strings("places", 1);
+    for (const std::string& p : x.places) {
+      if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
+        entry.Fail("places", "places of the localization net (P1..P17); '" + p + "' is not one");
+      }
+    }
+    for (const auto& cat : categories) {
+      int n = 0;
+      std::string both;
+      for (const std::string& p : x.places) {
+        if (std::find(cat.begin(), cat.end(), p) != cat.end()) {
+          ++n;
+          both += (both.empty() ? "" : " and ") + p;
+        }
+      }
+      if (n > 1) entry.Fail("places", "a possible marking (one token per category), not " + both);
+    }
+    ReadWindow(entry, x.from, x.until);
+    x.stay = entry.BoolOr("stay", false);
+    entry.Finish();
+    e.markings.push_back(x);
+  }
+  if (m.Has("pose_error")) {
+    YamlMap p = m.Map("pose_error");
+    if (p.Has("final_below")) e.final_error_below = p.Number("final_below", Range::Positive());
+    if (p.Has("final_angle_below_deg")) {
+      e.final_angle_below_deg = p.Number("final_angle_below_deg", Range::Positive());
+    }
+    if (p.Has("max_below")) e.max_error_below = p.Number("max_below", Range::Positive());
+    ReadWindow(p, e.error_from, e.error_until);
+    p.Finish();
+  }
+  if (m.Has("converge_before")) e.converge_before = m.Number("converge_before", Range::Positive());
+  for (YamlMap entry : m.MapList("measures")) {
+    MeasureExpectation x;
+    x.measure = entry.Choice("measure", {"corruption_percent", "reliability_percent", "variance_m2"},
+                             "corruption_percent");
+    if (entry.Has("max_above")) x.max_above = entry.Number("max_above");
+    if (entry.Has("max_below")) x.max_below = entry.Number("max_below");
+    if (entry.Has("min_above")) x.min_above = entry.Number("min_above");
+    if (entry.Has("min_below")) x.min_below = entry.Number("min_below");
+    if (!x.max_above && !x.max_below && !x.min_above && !x.min_below) {
+      entry.Fail("max_above", "one of max_above, max_below, min_above, min_below");
+    }
+    ReadWindow(entry, x.from, x.until);
+    entry.Finish();
+    e.measures.push_back(x);
+  }
+  e.beats_always_update = m.BoolOr("beats_always_update", false);
+  m.Finish();
+  return e;
+}
+
+double MaxPositionError(const std::vector<UpdateRecord>& records, double from, double until) {
+  double worst = 0.0;
+  for (const UpdateRecord& u : records) {
+    if (u.time >= from && u.time <= until && u.position_error) {
+      worst = std::max(worst, *u.position_error);
+    }
+  }
+  return worst;
+}
+
+std::vector<TimelineEntry> Timeline(const std::vector<UpdateRecord>& records) {
+  std::vector<TimelineEntry> out;
+  for (const UpdateRecord& r : records) {
+    if (out.empty() || out.back().marking != r.marking) out.push_back({r.time, r.marking});
+  }
+  return out;
+}
+
+std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
+                                                 const std::vector<UpdateRecord>& records) {
+  std::vector<ExpectationResult> out;
+  if (!e.markings.empty()) {
+    // Greedy in-order matching over the de-duplicated timeline: each expected marking matches the
+    // first later entry that contains its places and starts inside its window.
+    const auto timeline = Timeline(records);
+    ExpectationResult r{"marking sequence", true, ""};
+    std::size_t at = 0;
+    std::string matched;
+    for (std::size_t k = 0; k < e.markings.size(); ++k) {
+      const MarkingExpectation& x = e.markings[k];
+      std::size_t found = timeline.size();
+      for (std::size_t i = at; i < timeline.size(); ++i) {
+        if (timeline[i].time >= x.from && timeline[i].time <= x.until &&
+            Contains(timeline[i].marking, x.places)) {
+          found = i;
+          break;
+        }
+      }
+      if (found == timeline.size()) {
+        r.pass = false;
+        r.detail = "expected " + FormatMarking(x.places) + " (" + x.where + ") after " +
+                   (matched.empty() ? "the start" : matched) + ", never seen";
+        break;
+      }
+      matched = FormatMarking(timeline[found].marking) + " at " + Fixed(timeline[found].time) +
+                " s";
+      if (x.stay) {
+        for (std::size_t i = found; i < timeline.size(); ++i) {
+          if (!Contains(timeline[i].marking, x.places)) {
+            r.pass = false;
+            r.detail = FormatMarking(x.places) + " reached at " + Fixed(timeline[found].time) +
+                       " s but left at " + Fixed(timeline[i].time) + " s for " +
+                       FormatMarking(timeline[i].marking);
+            break;
+          }
+        }
+        if (!r.pass) break;
+      }
+      at = found + 1;
+    }
+    if (r.pass) r.detail = std::to_string(e.markings.size()) + " markings in order";
+    out.push_back(r);
+  }
+  const UpdateRecord* last = records.empty() ? nullptr : &records.back();
+  if (e.final_error_below) {
+    ExpectationResult r{"final position error < " + Fixed(*e.final_error_below) + " m", false, ""};
+    if (last && last->position_error) {
+      r.pass = *last->position_error < *e.final_error_below;
+      r.detail = "was " + Fixed(*last->position_error, 3) + " m";
+    } else {
+      r.detail = "no published position at the end";
+    }
+    out.push_back(r);
+  }
+  if (e.final_angle_below_deg) {
+    ExpectationResult r{"final heading error < " + Fixed(*e.final_angle_below_deg) + " deg", false,
+                        ""};
+    if (last && last->position_angle_error) {
+      const double deg = *last->position_angle_error * 180.0 / std::numbers::pi;
+      r.pass = deg < *e.final_angle_below_deg;
+      r.detail = "was " + Fixed(deg) + " deg";
+    } else {
+      r.detail = "no published position at the end";
+    }
+    out.push_back(r);
+  }
+  if (e.max_error_below) {
+    ExpectationResult r{"max position error < " + Fixed(*e.max_error_below) + " m", true, ""};
+    double worst = 0.0;
+    int unknown = 0;
+    for (const UpdateRecord& u : records) {
+      if (u.time < e.error_from || u.time > e.error_until) continue;
+      if (!u.position_error) {
+        ++unknown;
+        continue;
+      }
+      worst = std::max(worst, *u.position_error);
+    }
+    r.pass = worst < *e.max_error_below && unknown == 0;
+    r.detail = "max " + Fixed(worst, 3) + " m" +
+               (unknown ? ", position unknown in " + std::to_string(unknown) + " updates" : "");
+    out.push_back(r);
+  }
+  if (e.converge_before) {
+    ExpectationResult r{"first P16 before " + Fixed(*e.converge_before) + " s", false, ""};
+    r.detail = "never in P16";
+    for (const UpdateRecord& u : records) {
+      if (std::find(u.marking.begin(), u.marking.end(), "P16") != u.marking.end()) {
+        r.pass = u.time < *e.converge_before;
+        r.detail = "at " + Fixed(u.time) + " s";
+        break;
+      }
+    }
+    out.push_back(r);
+  }
+  for (const MeasureExpectation& x : e.measures) {
+    double lo = 1e300, hi = -1e300;
+    for (const UpdateRecord& u : records) {
+      if (u.time < x.from || u.time > x.until) continue;
+      const double v = x.measure == "corruption_percent"    ? u.corruption_percent
+                       : x.measure == "reliability_percent" ? u.reliability_percent
+                                                            : u.variance_m2;
+      if (!std::isfinite(v)) continue;  // e.g. no corruption ratio while the position is unknown
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    ExpectationResult r{x.measure, true, ""};
+    std::string want;
+    if (x.max_above) { r.pass = r.pass && hi > *x.max_above; want += " max > " + Fixed(*x.max_above); }
+    if (x.max_below) { r.pass = r.pass && hi < *x.max_below; want += " max < " + Fixed(*x.max_below); }
+    if (x.min_above) { r.pass = r.pass && lo > *x.min_above; want += " min > " + Fixed(*x.min_above); }
+    if (x.min_below) { r.pass = r.pass && lo < *x.min_below; want += " min < " + Fixed(*x.min_below); }
+    r.name += want;
+    r.detail = hi < lo ? "no update in the window" : "min " + Fixed(lo) + ", max " + Fixed(hi);
+    if (hi < lo) r.pass = false;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace dsloc

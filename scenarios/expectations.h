@@ -1,0 +1,75 @@
+// What a scenario asserts about its run: an ordered marking sequence in the de-duplicated
+// marking trace, pose-error bounds, status-measure peaks, time to convergence; the checker and
+// its readable report. Source: dsloc scenario schema; markings of Lee & Chung (2006) Figs. 6, 8.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/yaml_map.h"
+
+namespace dsloc {
+
+struct MarkingExpectation {
+  std::vector<std::string> places;  // all must be marked (a subset of the 7 tokens is allowed)
+  double from = 0.0, until = 1e18;  // time window in which the marking must first appear
+  bool stay = false;                // and hold from then to the end of the run
+  std::string where;                // file:line:col of the entry, for messages
+};
+
+struct MeasureExpectation {
+  std::string measure;  // corruption_percent | reliability_percent | variance_m2
+  std::optional<double> max_above, max_below, min_above, min_below;
+  double from = 0.0, until = 1e18;
+};
+
+struct Expectations {
+  std::vector<MarkingExpectation> markings;
+  std::optional<double> final_error_below;      // m, published position vs truth at the end
+  std::optional<double> final_angle_below_deg;  // deg
+  std::optional<double> max_error_below;        // m, over [error_from, error_until]
+  double error_from = 0.0, error_until = 1e18;
+  std::optional<double> converge_before;        // s, first P16
+  std::vector<MeasureExpectation> measures;
+  // The max position error inside the pose_error window is lower than in the same run with
+  // status switching disabled (always update with the scan, publish the best sample).
+  bool beats_always_update = false;
+};
+
+// The localizer's record of one update, as the checker needs it.
+struct UpdateRecord {
+  double time = 0.0;
+  std::vector<std::string> marking;
+  double variance_m2 = 0.0, reliability_percent = 0.0, corruption_percent = 0.0;
+  std::optional<double> position_error;        // m (none while the position is unknown)
+  std::optional<double> position_angle_error;  // rad
+};
+
+struct ExpectationResult {
+  std::string name;
+  bool pass = false;
+  std::string detail;  // expected vs actual, readable
+};
+
+// `valid_places` lists the net's place ids, `categories` its categories (place id lists):
+// unknown places and two places of one category in one marking are rejected with the line.
+Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_places,
+                              const std::vector<std::vector<std::string>>& categories);
+
+// Consecutive identical markings folded into one entry (with the time it first appeared).
+struct TimelineEntry {
+  double time;
+  std::vector<std::string> marking;
+};
+std::vector<TimelineEntry> Timeline(const std::vector<UpdateRecord>& records);
+std::string FormatMarking(const std::vector<std::string>& marking);
+
+// The largest position error inside [from, until] (0 when the position is never known there).
+double MaxPositionError(const std::vector<UpdateRecord>& records, double from, double until);
+
+// Checks everything but `beats_always_update` (the caller runs the comparison).
+std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
+                                                 const std::vector<UpdateRecord>& records);
+
+}  // namespace dsloc

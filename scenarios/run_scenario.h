@@ -1,0 +1,42 @@
+// A closed-loop scenario: the simulation keys plus the localizer, the behaviours' goals, timed
+// events (kidnapping) and the `expect:` block. Source: dsloc scenario schema (scenarios/README.md).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/localizer_params.h"
+#include "scenarios/expectations.h"
+#include "scenarios/sim_scenario.h"
+
+namespace dsloc {
+
+struct KidnapEvent {
+  double at = 0.0;  // s
+  Pose2 to;
+};
+
+struct BehaviourSpec {
+  std::vector<Vec2> goals;  // visited in order while the net says P12
+  bool loop_goals = true;
+  double speed = 0.5;          // m/s on planned paths
+  double explore_speed = 0.4;  // m/s while exploring randomly (P13)
+};
+
+struct RunScenario {
+  SimScenario sim;
+  std::string name;         // file stem
+  bool initial_pose_known = false;
+  double map_resolution = 0.05;
+  bool feature_map = false;  // extract a line feature map from the map (enables P1/P9)
+  LocalizerParams localizer;
+  BehaviourSpec behaviour;
+  bool scripted_motion = false;  // `motion:` given: the script drives, not the behaviours
+  std::vector<KidnapEvent> kidnaps;
+  Expectations expect;
+};
+
+RunScenario LoadRunScenario(const std::string& path);
+
+}  // namespace dsloc

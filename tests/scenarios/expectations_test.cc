@@ -1,0 +1,99 @@
+#include "scenarios/expectations.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace dsloc {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::vector<std::string> kPlaces = {"P1",  "P2",  "P3",  "P4",  "P5",  "P6",
+                                          "P7",  "P8",  "P9",  "P10", "P11", "P12",
+                                          "P13", "P14", "P15", "P16", "P17"};
+const std::vector<std::vector<std::string>> kCategories = {
+    {"P1", "P2"}, {"P3", "P4"}, {"P5", "P6"}, {"P7", "P8"}, {"P9", "P10", "P11"},
+    {"P12", "P13"}, {"P14", "P15", "P16", "P17"}};
+
+Expectations Read(const std::string& text) {
+  return ReadExpectations(YamlMap(YAML::Load(text), "s.yaml", "expect"), kPlaces, kCategories);
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    Read(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+UpdateRecord At(double t, std::vector<std::string> m, std::optional<double> err = std::nullopt,
+                double corruption = 0.0) {
+  UpdateRecord u;
+  u.time = t;
+  u.marking = std::move(m);
+  u.position_error = err;
+  if (err) u.position_angle_error = 0.01;
+  u.corruption_percent = corruption;
+  return u;
+}
+
+TEST(Expectations, RejectsUnknownPlacesAndImpossibleMarkings) {
+  EXPECT_THAT(ErrorOf("markings: [{places: [P2, P18]}]"),
+              HasSubstr("expect.markings[0].places: expected places of the localization net"));
+  EXPECT_THAT(ErrorOf("markings:\n  - {places: [P2, P3]}\n  - {places: [P5, P6]}\n"),
+              HasSubstr("s.yaml:3:14: expect.markings[1].places: expected a possible marking"));
+  EXPECT_THAT(ErrorOf("markings: [{places: [P2], stay: maybe}]"), HasSubstr("true or false"));
+  EXPECT_THAT(ErrorOf("markings: [{places: [P2], windw: [0, 1]}]"), HasSubstr("unknown key"));
+  EXPECT_THAT(ErrorOf("measures: [{measure: corruption_percent}]"),
+              HasSubstr("one of max_above, max_below"));
+}
+
+TEST(Expectations, SequenceMatchesInOrderOverTheDeduplicatedTimeline) {
+  const Expectations e = Read(
+      "markings:\n  - {places: [P6, P8]}\n  - {places: [P6, P7]}\n  - {places: [P5, P16], stay: true}\n");
+  const std::vector<UpdateRecord> ok = {At(0, {"P6", "P8"}), At(1, {"P6", "P8"}),
+                                        At(2, {"P6", "P7"}), At(3, {"P5", "P16"}),
+                                        At(4, {"P5", "P16"})};
+  auto r = CheckExpectations(e, ok);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].pass) << r[0].detail;
+  EXPECT_EQ(Timeline(ok).size(), 3u);
+  // Out of order: P5/P16 before P6/P7 never matches after it.
+  const std::vector<UpdateRecord> wrong = {At(0, {"P6", "P8"}), At(1, {"P5", "P16"}),
+                                           At(2, {"P6", "P7"})};
+  r = CheckExpectations(e, wrong);
+  EXPECT_FALSE(r[0].pass);
+  EXPECT_THAT(r[0].detail, HasSubstr("expected [P5,P16]"));
+  // Reached but left: `stay` fails with the time it left.
+  std::vector<UpdateRecord> left = ok;
+  left.push_back(At(5, {"P6", "P17"}));
+  r = CheckExpectations(e, left);
+  EXPECT_FALSE(r[0].pass);
+  EXPECT_THAT(r[0].detail, HasSubstr("left at 5.00 s"));
+}
+
+TEST(Expectations, TimeWindowsPoseErrorMeasuresAndConvergence) {
+  const Expectations e = Read(
+      "markings: [{places: [P16], window: [0, 2]}]\n"
+      "pose_error: {final_below: 0.1, final_angle_below_deg: 3, max_below: 0.5, window: [1, 9]}\n"
+      "converge_before: 2.5\n"
+      "measures: [{measure: corruption_percent, max_above: 50, window: [0, 9]}]\n");
+  const std::vector<UpdateRecord> run = {At(0, {"P17"}), At(1, {"P16"}, 0.3, 20),
+                                         At(2, {"P16"}, 0.2, 60), At(3, {"P16"}, 0.05)};
+  const auto r = CheckExpectations(e, run);
+  ASSERT_EQ(r.size(), 6u);
+  for (const auto& c : r) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+  // The same run with the marking too late and a large final error.
+  const std::vector<UpdateRecord> late = {At(0, {"P17"}), At(3, {"P16"}, 0.3, 40)};
+  const auto bad = CheckExpectations(e, late);
+  int failed = 0;
+  for (const auto& c : bad) failed += c.pass ? 0 : 1;
+  EXPECT_EQ(failed, 4);  // window, final error, converge_before, corruption peak
+  EXPECT_DOUBLE_EQ(MaxPositionError(run, 0, 9), 0.3);
+  EXPECT_DOUBLE_EQ(MaxPositionError(run, 1.5, 9), 0.2);
+}
+
+}  // namespace
+}  // namespace dsloc
