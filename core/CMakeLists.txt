@@ -10,6 +10,7 @@ target_sources(dsloc_core PRIVATE
   random.cc
   ray_cast_exact.cc
   ray_cast_marching.cc
+  ray_cast_range_image.cc
   ray_cast_strip_table.cc
   ray_caster.cc
   resampling.cc

@@ -1,5 +1,5 @@
 // Ray-caster selection by name.
-// Source: dsloc design (exact / marching / strip_table, see ray_caster.h).
+// Source: dsloc design (exact / marching / strip_table / range_image, see ray_caster.h).
 #include "core/ray_caster.h"
 
 #include <stdexcept>
@@ -7,6 +7,7 @@
 
 #include "core/ray_cast_exact.h"
 #include "core/ray_cast_marching.h"
+#include "core/ray_cast_range_image.h"
 #include "core/ray_cast_strip_table.h"
 
 namespace dsloc {
@@ -15,8 +16,9 @@ std::unique_ptr<RayCaster> MakeRayCaster(std::string_view name, const OccupancyG
   if (name == "exact") return std::make_unique<ExactRayCaster>(grid);
   if (name == "marching") return std::make_unique<MarchingRayCaster>(grid);
   if (name == "strip_table") return std::make_unique<StripTableRayCaster>(grid);
+  if (name == "range_image") return std::make_unique<RangeImageRayCaster>(grid);
   throw std::invalid_argument("unknown ray caster '" + std::string(name) +
-                              "', expected exact, marching or strip_table");
+                              "', expected exact, marching, strip_table or range_image");
 }
 
 }  // namespace dsloc

@@ -108,7 +108,8 @@ inline std::optional<RaySpan> ClipRayToBox(Vec2 o, Vec2 d, double t_max, double 
 }
 
 // Builds a caster by name: "exact" (cell DDA), "marching" (distance-field ray marching, the
-// range_libc RM baseline) or "strip_table" (the fast method). Throws std::invalid_argument.
+// range_libc RM baseline), "strip_table" (heading-quantised strips) or "range_image" (the fast
+// method: stored hit faces, exact range to them). Throws std::invalid_argument.
 std::unique_ptr<RayCaster> MakeRayCaster(std::string_view name, const OccupancyGrid& grid);
 
 }  // namespace dsloc

@@ -9,6 +9,7 @@ dsloc_add_test(dsloc_core_tests
     random_test.cc
     ray_cast_exact_test.cc
     ray_cast_marching_test.cc
+    ray_cast_range_image_test.cc
     ray_cast_strip_table_test.cc
     resampling_test.cc
     similarity_test.cc

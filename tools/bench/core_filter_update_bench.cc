@@ -43,8 +43,10 @@ void BM_Update(benchmark::State& state, std::string similarity, std::string cast
 }  // namespace dsloc
 
 int main(int argc, char** argv) {
-  const std::pair<const char*, const char*> runs[] = {{"risf", "strip_table"},
+  const std::pair<const char*, const char*> runs[] = {{"risf", "range_image"},
+                                                      {"risf", "strip_table"},
                                                       {"risf", "marching"},
+                                                      {"risf+asf", "range_image"},
                                                       {"risf+asf", "strip_table"},
                                                       {"risf+asf", "marching"},
                                                       {"risf", "exact"}};
@@ -58,7 +60,10 @@ int main(int argc, char** argv) {
   dsloc::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintRatios(
-      {{"BM_Update/risf/strip_table/min_time:1.000", "BM_Update/risf/marching/min_time:1.000"},
+      {{"BM_Update/risf/range_image/min_time:1.000", "BM_Update/risf/marching/min_time:1.000"},
+       {"BM_Update/risf+asf/range_image/min_time:1.000",
+        "BM_Update/risf+asf/marching/min_time:1.000"},
+       {"BM_Update/risf/strip_table/min_time:1.000", "BM_Update/risf/marching/min_time:1.000"},
        {"BM_Update/risf+asf/strip_table/min_time:1.000",
         "BM_Update/risf+asf/marching/min_time:1.000"}});
   benchmark::Shutdown();

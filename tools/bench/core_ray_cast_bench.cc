@@ -2,6 +2,7 @@
 // Source: issue 3 workload (10 m x 35 m hall at 0.05 m, 1000 poses, 181 beams over 180 deg, 25 m).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -37,17 +38,18 @@ void BM_Build(benchmark::State& state, std::string method) {
 void BM_Cast(benchmark::State& state, std::string method) {
   const auto caster = MakeRayCaster(method, Hall());
   const BeamFan fan = PaperFan();
-  double sum = 0.0;
+  double sum = 0.0, ms = 0.0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     const std::vector<double> r = caster->ScanBatch(Poses(), fan);
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     sum += r[r.size() / 2];
     benchmark::DoNotOptimize(sum);
   }
   const double rays = static_cast<double>(Poses().size()) * fan.count;
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rays));
-  state.counters["ms_per_update"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // A plain number (ms of wall time per 1000 x 181 batch), not a rate with an "s" suffix.
+  state.counters["ms_per_update"] = benchmark::Counter(ms, benchmark::Counter::kAvgIterations);
   state.counters["table_MB"] = static_cast<double>(caster->MemoryBytes()) / 1e6;
   if (method != "exact") {
     const RangeErrorStats s = CompareCasters(*caster, ExactRayCaster(Hall()), Poses(), fan);
@@ -61,10 +63,10 @@ void BM_Cast(benchmark::State& state, std::string method) {
 }  // namespace dsloc
 
 int main(int argc, char** argv) {
-  for (const char* m : {"exact", "marching", "strip_table"}) {
+  for (const char* m : {"exact", "marching", "strip_table", "range_image"}) {
     benchmark::RegisterBenchmark((std::string("BM_Build/") + m).c_str(), dsloc::BM_Build, m)
         ->Unit(benchmark::kMillisecond)
-        ->Iterations(m == std::string("strip_table") ? 2 : 20);
+        ->Iterations(m == std::string("strip_table") || m == std::string("range_image") ? 2 : 20);
     benchmark::RegisterBenchmark((std::string("BM_Cast/") + m).c_str(), dsloc::BM_Cast, m)
         ->Unit(benchmark::kMillisecond)
         ->MinTime(1.0);
@@ -72,7 +74,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   dsloc::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.PrintRatios({{"BM_Cast/strip_table/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
+  reporter.PrintRatios({{"BM_Cast/range_image/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
+                        {"BM_Cast/strip_table/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
                         {"BM_Cast/exact/min_time:1.000", "BM_Cast/marching/min_time:1.000"}});
   benchmark::Shutdown();
   return 0;
