@@ -45,6 +45,23 @@ LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref
   return out;
 }
 
+// The estimate (Sec. III-D: "taken by the sample with the highest probability"), refined as the
+// weighted mean of the samples within 0.5 m and 0.35 rad of that sample: still the mode of the
+// distribution, without the jitter of one sample's pose.
+Pose2 ModeEstimate(const SampleSet& samples, const Pose2& best) {
+  double w = 0.0, x = 0.0, y = 0.0, c = 0.0, s = 0.0;
+  for (const Sample& q : samples) {
+    if (Distance(q.pose, best) > 0.5 || AngleDistance(q.pose.theta, best.theta) > 0.35) continue;
+    w += q.weight;
+    x += q.weight * q.pose.x;
+    y += q.weight * q.pose.y;
+    c += q.weight * std::cos(q.pose.theta);
+    s += q.weight * std::sin(q.pose.theta);
+  }
+  if (!(w > 0.0)) return best;
+  return {x / w, y / w, std::atan2(s, c)};
+}
+
 }  // namespace
 
 double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
@@ -219,7 +236,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // Situation events after the update: v(s) (t5/t6, eq. (7)) and reliability at the best
   // sample (t7/t8, Sec. III-D).
   auto measure_after_update = [&] {
-    step.best = filter_.Best().pose;
+    step.best = ModeEstimate(filter_.samples(), filter_.Best().pose);
     step.status.variance_m2 = SampleVariance(filter_.samples());
     const std::vector<double> ref = ReferenceRanges(step.best, scan);
     step.status.reliability_percent =

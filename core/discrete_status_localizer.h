@@ -29,7 +29,7 @@ struct LocalizerStep {
   Behaviour behaviour = Behaviour::kRandomMotion;
   PositionSource source = PositionSource::kUnknown;
   std::optional<Pose2> position;  // the robot position the net publishes (none when P17)
-  Pose2 best;                     // the highest-weight sample
+  Pose2 best;                     // the estimate: the highest-weight sample's neighbourhood mean
   int samples = 0;
   bool respread = false;          // the lost detector spread the samples again
   bool degenerate = false;        // every likelihood was unusable

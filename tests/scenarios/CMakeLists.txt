@@ -5,3 +5,21 @@ dsloc_add_test(dsloc_scenarios_tests
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios)
+
+# Every scenario under scenarios/ is a test on its default seed: closed-loop scenarios through
+# `dsloc run` (exit 0 only when every expectation holds), simulation-only examples through
+# `dsloc sim`.
+file(GLOB dsloc_paper_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/paper/*.yaml)
+foreach(scenario IN LISTS dsloc_paper_scenarios)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME scenario.paper.${name} COMMAND dsloc run ${scenario}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.paper.${name} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
+file(GLOB dsloc_example_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/examples/*.yaml)
+foreach(scenario IN LISTS dsloc_example_scenarios)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME scenario.examples.${name} COMMAND dsloc sim ${scenario}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.examples.${name} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()

@@ -1,6 +1,7 @@
 dsloc_add_test(dsloc_cli_tests
   SOURCES
     cli_net_test.cc
+    cli_run_test.cc
     cli_sim_test.cc
   LIBS dsloc_core)
 target_compile_definitions(dsloc_cli_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")

@@ -1,0 +1,21 @@
+# PSR2 (holonomic) delivers between offices from a known initial pose (P14) while people walk in
+# the corridor. It must stay localised (P16) and on planned paths (P12) with bounded error.
+world: ../../sim/worlds/office.yaml
+robot: ../../robots/psr2.yaml
+start: [3.0, 6.0, 0]
+seed: 1
+duration: 60
+localization:
+  initial_pose: known
+behaviour:
+  goals: [[3.0, 9.5], [12.0, 2.5], [20.0, 6.0], [3.0, 6.0]]
+  speed: 0.5
+pedestrians:
+  walkers:
+    - {start: [22.0, 5.6], route: [[1.0, 5.6], [22.0, 5.6]], speed: 1.1}
+    - {start: [1.0, 6.4], route: [[22.0, 6.4], [1.0, 6.4]], speed: 1.2}
+    - {start: [12.0, 6.0], route: [[12.0, 9.0], [12.0, 6.0], [20.0, 6.0]], speed: 0.9}
+expect:
+  markings:
+    - {places: [P5, P7, P12, P16], stay: true}
+  pose_error: {final_below: 0.2, max_below: 0.5, window: [1, 60]}
