@@ -55,6 +55,10 @@ struct AsfParams {
 struct BeamProductParams {  // Thrun et al. PR Table 6.1 mixture, multiplied over beams
   double sigma_hit = 0.1;   // m
   double z_hit = 0.99, z_rand = 0.01, z_max = 0.0;
+  // p_short (unexpected obstacles): z_short * eta * lambda_short exp(-lambda_short z) for z below
+  // the reference, eta = 1 / (1 - exp(-lambda_short ref)). 0 keeps the model without it; ROS amcl
+  // beam defaults are z_hit 0.95, z_short 0.1, z_max 0.05, z_rand 0.05, sigma 0.2, lambda 0.1.
+  double z_short = 0.0, lambda_short = 0.1;  // -, 1/m
 };
 
 struct LikelihoodFieldParams {  // nav2_amcl likelihood_field defaults

@@ -25,10 +25,15 @@ std::vector<double> BeamProduct::Score(const Observation& obs,
     for (std::size_t j = 0; j < beams; ++j) {
       const double z = RisfScanDist(obs.scan, j);
       if (std::isnan(z)) continue;
-      const double e = z - std::min(ref[i * beams + j], rmax);
+      const double ref_j = std::min(ref[i * beams + j], rmax);
+      const double e = z - ref_j;
       double p = p_.z_hit * norm * std::exp(-0.5 * e * e / (p_.sigma_hit * p_.sigma_hit)) +
                  p_.z_rand / rmax;
       if (z >= rmax) p += p_.z_max;
+      if (p_.z_short > 0.0 && z < ref_j) {  // PR eq. (6.7)-(6.8)
+        const double eta = 1.0 / (1.0 - std::exp(-p_.lambda_short * ref_j));
+        p += p_.z_short * eta * p_.lambda_short * std::exp(-p_.lambda_short * z);
+      }
       sum += std::log(std::max(p, 1e-300));
     }
     log_p[i] = sum;
