@@ -165,11 +165,15 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
   }
   filter_.Resample(resample_rng_);
   if (params_.roughening_xy > 0.0 || params_.roughening_theta > 0.0) {
+    // While the estimate is not reliable (P8) the jitter grows by `unreliable_roughening`, so a
+    // cloud that collapsed next to the true pose can still creep onto it.
+    const double k = net_.Has("P8") ? params_.unreliable_roughening : 1.0;
     SampleSet rough = filter_.samples();
     for (Sample& q : rough) {
-      q.pose = {q.pose.x + resample_rng_.Normal(0.0, params_.roughening_xy),
-                q.pose.y + resample_rng_.Normal(0.0, params_.roughening_xy),
-                NormalizeAngle(q.pose.theta + resample_rng_.Normal(0.0, params_.roughening_theta))};
+      q.pose = {q.pose.x + resample_rng_.Normal(0.0, k * params_.roughening_xy),
+                q.pose.y + resample_rng_.Normal(0.0, k * params_.roughening_xy),
+                NormalizeAngle(q.pose.theta +
+                               resample_rng_.Normal(0.0, k * params_.roughening_theta))};
     }
     filter_.SetSamples(std::move(rough));
   }

@@ -49,6 +49,7 @@ struct LocalizerParams {
   // improving instead of freezing on duplicated samples. 0 disables it.
   double roughening_xy = 0.005;      // m
   double roughening_theta = 0.002;   // rad
+  double unreliable_roughening = 1.0;  // factor on both while the estimate is unreliable (P8)
   // Spread of the initial samples around a given initial pose (P14).
   double initial_sd_xy = 0.15;     // m
   double initial_sd_theta = 0.08;  // rad

@@ -59,6 +59,8 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
   p.roughening_xy = m.NumberOr("roughening_xy", p.roughening_xy, Range::NonNegative());
   p.roughening_theta =
       m.NumberOr("roughening_deg", p.roughening_theta / kDeg, Range::NonNegative()) * kDeg;
+  p.unreliable_roughening =
+      m.NumberOr("unreliable_roughening", p.unreliable_roughening, Range::Between(0.0, 100.0));
   p.update_min_translation =
       m.NumberOr("update_min_translation", p.update_min_translation, Range::NonNegative());
   p.update_min_rotation =
