@@ -8,20 +8,13 @@
 #include "core/io/petri_net_yaml.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
+#include "sim/trace.h"
 
 namespace dsloc {
 namespace {
 
-std::string Num(double v, int digits) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string PoseJson(const Pose2& p) {
-  return "[" + Num(p.x, 4) + "," + Num(p.y, 4) + "," + Num(p.theta, 4) + "]";
-}
+std::string Num(double v, int digits) { return JsonNumber(v, digits); }
+std::string PoseJson(const Pose2& p) { return JsonPose(p, 4); }
 
 void HashPose(Fnv1a& h, const Pose2& p) {
   h.AddDouble(p.x);

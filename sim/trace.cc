@@ -8,18 +8,22 @@
 namespace dsloc {
 namespace {
 
-std::string Num(double v, int digits) {
+std::string Num(double v, int digits) { return JsonNumber(v, digits); }
+std::string PoseJson(const Pose2& p) { return JsonPose(p, 6); }
+
+}  // namespace
+
+std::string JsonNumber(double v, int digits) {
   if (!std::isfinite(v)) return "null";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
 
-std::string PoseJson(const Pose2& p) {
-  return "[" + Num(p.x, 6) + "," + Num(p.y, 6) + "," + Num(p.theta, 6) + "]";
+std::string JsonPose(const Pose2& p, int digits) {
+  return "[" + JsonNumber(p.x, digits) + "," + JsonNumber(p.y, digits) + "," +
+         JsonNumber(p.theta, digits) + "]";
 }
-
-}  // namespace
 
 std::string HexDigest(std::uint64_t v) {
   char buf[17];

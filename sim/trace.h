@@ -26,5 +26,8 @@ class TraceHash {
 std::string TraceLine(const ScanEvent& e, const std::string& laser_name, double time,
                       int pedestrians);
 std::string HexDigest(std::uint64_t v);
+// A number with fixed digits for JSON ("null" when not finite), and a pose as [x,y,theta].
+std::string JsonNumber(double v, int digits);
+std::string JsonPose(const Pose2& p, int digits);
 
 }  // namespace dsloc

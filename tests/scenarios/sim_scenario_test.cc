@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/input_files.h"
+
 #include <fstream>
 
 namespace dsloc {
@@ -11,9 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
+  return testing_files::WriteTemp(name, text);
 }
 
 std::string Header() {
@@ -22,12 +22,7 @@ std::string Header() {
 }
 
 std::string ErrorLoading(const std::string& path) {
-  try {
-    LoadSimScenario(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing_files::InputErrorOf([](const std::string& p) { LoadSimScenario(p); }, path);
 }
 
 TEST(SimScenario, ExpandsGroupsSpawnersAndGatherings) {

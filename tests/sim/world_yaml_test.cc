@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/input_files.h"
+
 #include <fstream>
 
 #include "core/io/map_server.h"
@@ -14,18 +16,11 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
+  return testing_files::WriteTemp(name, text);
 }
 
 std::string ErrorLoading(const std::string& path) {
-  try {
-    LoadWorld(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing_files::InputErrorOf([](const std::string& p) { LoadWorld(p); }, path);
 }
 
 TEST(WorldYaml, ExhibitionHallIs10By35MetresAndNonPolygonal) {
