@@ -15,3 +15,6 @@ dsloc_add_benchmark(core_filter_update_bench SOURCES core_filter_update_bench.cc
 
 dsloc_add_benchmark(render_bench SOURCES render_bench.cc LIBS dsloc_render)
 target_compile_definitions(render_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+dsloc_add_benchmark(dsloc_scenario_bench SOURCES scenario_bench.cc LIBS dsloc_scenarios)
+target_compile_definitions(dsloc_scenario_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
