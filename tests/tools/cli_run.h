@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace dsloc::testing_cli {
 
@@ -19,7 +20,10 @@ struct CliResult {
 };
 
 inline CliResult RunCli(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "dsloc_cli_stderr.txt";
+  // One stderr file per call and process: CTest runs test cases of this program in parallel.
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "dsloc_cli_stderr_" +
+                               std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
   const std::string cmd = std::string(DSLOC_CLI) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -30,6 +34,7 @@ inline CliResult RunCli(const std::string& args) {
   std::ifstream e(err_file);
   std::stringstream ss;
   ss << e.rdbuf();
+  std::remove(err_file.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, ss.str()};
 }
 
