@@ -1,6 +1,7 @@
 # dsloc_core_io: file formats (strict YAML reading, ROS map_server maps, CARMEN logs, feature maps).
 add_library(dsloc_core_io STATIC)
 target_sources(dsloc_core_io PRIVATE
+  carmen_log.cc
   feature_map_io.cc
   map_server.cc
   petri_net_dot.cc

@@ -7,3 +7,6 @@ dsloc_add_test(dsloc_core_io_tests
     petri_net_yaml_test.cc
     yaml_map_test.cc
   LIBS dsloc_core_io pugixml::pugixml)
+dsloc_add_test(dsloc_carmen_log_tests
+  SOURCES carmen_log_test.cc
+  LIBS dsloc_core_io ZLIB::ZLIB)

@@ -1,0 +1,61 @@
+// CARMEN log files (FLASER, RLASER, ROBOTLASER1, ODOM, PARAM), plain or gzip, read into scans with
+// odometry interpolated to scan times. Source: CARMEN logger message formats (carmen/logger).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/laser_scan.h"
+#include "core/pose2.h"
+
+namespace dsloc {
+
+// One laser message with the poses the log gives and raw odometry interpolated to its time.
+struct CarmenScan {
+  double timestamp = 0.0;  // s, the message's own timestamp
+  LaserScan scan;
+  Pose2 laser_pose;  // pose in the log (FLASER/RLASER: robot pose; corrected logs: reference)
+  Pose2 robot_pose;  // the second pose of the message
+  Pose2 odometry;    // ODOM interpolated to `timestamp` (robot_pose when the log has no ODOM)
+  bool has_odometry = false;
+  std::string type;  // "FLASER", "RLASER" or "ROBOTLASER1"
+  int line = 0;      // 1-based line number in the file
+};
+
+struct CarmenOdometry {
+  double timestamp = 0.0;
+  Pose2 pose;
+};
+
+struct CarmenLog {
+  std::vector<CarmenScan> scans;         // in file order
+  std::vector<CarmenOdometry> odometry;  // in file order
+  int skipped_lines = 0;                 // malformed lines skipped (skip_malformed only)
+  int ignored_lines = 0;                 // comments, NEFF, SYNC, TRUEPOS, ...
+  double front_laser_offset = 0.0;       // m, PARAM robot_frontlaser_offset (along x)
+  double rear_laser_offset = 0.0;        // m, PARAM robot_rearlaser_offset
+};
+
+struct CarmenReadOptions {
+  bool skip_malformed = false;  // count and skip malformed lines instead of throwing
+  // Defaults for laser messages that do not carry their geometry (FLASER/RLASER): the SICK LMS
+  // 180 degree fan centred on the x axis, unless PARAM laser_front_laser_fov/resolution say more.
+  double default_fov = 3.14159265358979323846;  // rad
+  double default_range_max = 50.0;              // m; readings >= this are "no return"
+  bool include_rear_laser = false;              // RLASER messages are skipped unless set
+};
+
+// Parses CARMEN text. `name` is used in error messages ("file:line: ...").
+// Throws InputError on the first malformed line unless options.skip_malformed.
+CarmenLog ParseCarmenLog(const std::string& text, const std::string& name,
+                         const CarmenReadOptions& options = {});
+
+// Reads a file (gzip detected by its magic bytes and inflated with zlib) and parses it.
+// Throws InputError when the file cannot be read or the gzip stream is corrupt.
+CarmenLog ReadCarmenLog(const std::string& path, const CarmenReadOptions& options = {});
+
+// Linear interpolation of the odometry (sorted by time) at time t, angle interpolated on the
+// shortest arc; clamped to the first/last sample outside the recorded interval.
+Pose2 InterpolateOdometry(const std::vector<CarmenOdometry>& odometry, double t);
+
+}  // namespace dsloc
