@@ -4,6 +4,8 @@ target_sources(dsloc_core PRIVATE
   discrete_status_localizer.cc
   distance_field.cc
   feature_map.cc
+  himm.cc
+  map_builder.cc
   motion_model.cc
   occupancy_grid.cc
   particle_filter.cc
@@ -16,6 +18,7 @@ target_sources(dsloc_core PRIVATE
   resampling.cc
   sample_init.cc
   scan_lines.cc
+  scan_registration.cc
   similarity_asf.cc
   similarity_baselines.cc
   similarity_risf.cc

@@ -19,3 +19,8 @@ dsloc_add_test(dsloc_core_tests
 add_subdirectory(io)
 add_subdirectory(petri)
 add_subdirectory(planning)
+dsloc_add_test(dsloc_map_building_tests
+  SOURCES
+    himm_test.cc
+    map_builder_test.cc
+  LIBS dsloc_core)

@@ -1,0 +1,156 @@
+// Scan registration: ordered hit store, local reference window, coarse-to-fine RISF search.
+// Source: Lee & Chung (2006) Sec. II-C; RISF eq. (2)-(3), ASF eq. (4) through core/similarity.h.
+#include "core/scan_registration.h"
+
+#include <cmath>
+
+namespace dsloc {
+namespace {
+
+constexpr std::int64_t kBias = std::int64_t{1} << 30;
+
+std::int64_t Key(int x, int y) { return ((y + kBias) << 32) | (x + kBias); }
+
+// The matched beams: every stride-th reading, readings beyond max_range made "no return", and
+// each reading shortened by `bias`: the caster returns the distance to the face where a ray enters
+// the end point's cell, on average half a cell before the end point itself. Without this the
+// registered pose moves back by that bias at every scan and the growing reference drifts with it.
+LaserScan MatchScan(const LaserScan& s, int stride, double max_range, double bias) {
+  LaserScan out;
+  out.angle_min = s.angle_min;
+  out.angle_increment = s.angle_increment * stride;
+  out.range_min = s.range_min;
+  out.range_max = std::min(s.range_max, max_range);
+  for (std::size_t i = 0; i < s.ranges.size(); i += static_cast<std::size_t>(stride)) {
+    const double r = s.ranges[i];
+    if (!std::isfinite(r)) {
+      out.ranges.push_back(r);
+    } else {
+      out.ranges.push_back(r > out.range_max ? kNoReturn : std::max(r - bias, out.range_min));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ScanRegistrar::ScanRegistrar(const RegistrationParams& params) : p_(params) {}
+
+void ScanRegistrar::Add(const Pose2& pose, const LaserScan& scan) {
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) continue;
+    const double a = pose.theta + scan.BeamAngle(i);
+    const double r = scan.ranges[i];
+    const int x = static_cast<int>(std::floor((pose.x + r * std::cos(a)) / p_.resolution));
+    const int y = static_cast<int>(std::floor((pose.y + r * std::sin(a)) / p_.resolution));
+    // An end point within dedup_radius cells of a reference cell adds evidence to that cell
+    // instead of a new one: later scans cannot thicken (and so shift) walls already mapped.
+    auto found = hits_.end();
+    const int rad = p_.dedup_radius;
+    for (int dy = -rad; dy <= rad && found == hits_.end(); ++dy) {
+      for (int dx = -rad; dx <= rad && found == hits_.end(); ++dx) {
+        const auto it = hits_.find(Key(x + dx, y + dy));
+        if (it != hits_.end() && it->second > 0) found = it;
+      }
+    }
+    if (found != hits_.end()) {
+      ++found->second;
+    } else {
+      hits_[Key(x, y)] = 1;
+    }
+  }
+  ++added_;
+  ++since_rebuild_;
+}
+
+void ScanRegistrar::RebuildWindow(Vec2 centre) {
+  const int half = static_cast<int>(std::ceil(0.5 * p_.window / p_.resolution));
+  const int cx = static_cast<int>(std::floor(centre.x / p_.resolution));
+  const int cy = static_cast<int>(std::floor(centre.y / p_.resolution));
+  OccupancyGrid g(2 * half, 2 * half, p_.resolution,
+                  {(cx - half) * p_.resolution, (cy - half) * p_.resolution, 0.0}, Cell::kFree);
+  for (int y = cy - half; y < cy + half; ++y) {  // one ordered range query per row
+    for (auto it = hits_.lower_bound(Key(cx - half, y));
+         it != hits_.end() && it->first < Key(cx + half, y); ++it) {
+      if (it->second < p_.min_hits) continue;
+      const int x = static_cast<int>((it->first & 0xffffffffLL) - kBias);
+      g.Set({x - (cx - half), y - (cy - half)}, Cell::kOccupied);
+    }
+  }
+  window_.emplace(std::move(g));
+  caster_ = MakeRayCaster(p_.caster, *window_);
+  features_ = p_.use_asf ? ExtractFeatureMap(*window_) : FeatureMap{};
+  window_centre_ = centre;
+  since_rebuild_ = 0;
+  ++rebuilds_;
+}
+
+std::vector<double> ScanRegistrar::Score(const Observation& obs, const std::vector<Pose2>& poses,
+                                         double floor) const {
+  SimilarityParams sp;
+  sp.risf.floor = floor;
+  const bool asf = p_.use_asf && !obs.lines.empty() && !features_.lines.empty();
+  const MapContext ctx{*window_, *caster_, asf ? &features_ : nullptr};
+  return MakeSimilarity(asf ? "risf+asf" : "risf", ctx, sp)->Score(obs, poses);
+}
+
+RegistrationResult ScanRegistrar::Register(const Pose2& predicted, const LaserScan& scan) {
+  RegistrationResult out{predicted, false, 0.0, 0};
+  if (added_ == 0) return out;
+  const double quarter = 0.25 * p_.window;
+  if (!window_ || since_rebuild_ >= p_.rebuild_every ||
+      std::abs(predicted.x - window_centre_.x) > quarter ||
+      std::abs(predicted.y - window_centre_.y) > quarter) {
+    RebuildWindow(predicted.Translation());
+  }
+  const LaserScan m =
+      MatchScan(scan, std::max(p_.beam_stride, 1), p_.max_range, 0.5 * p_.resolution);
+  const Observation obs = p_.use_asf ? MakeObservation(m)
+                                     : Observation{m,
+                                                   {m.angle_min, m.angle_increment,
+                                                    static_cast<int>(m.ranges.size()), m.range_max},
+                                                   {}};
+  Pose2 best = predicted;
+  double step = p_.initial_step_xy, step_t = p_.initial_step_theta;
+  for (int level = 0; level < p_.levels; ++level) {
+    // RISF's floor follows the step: a coarse level does not tell apart errors below its step.
+    const double floor = std::max(p_.min_floor, p_.floor_per_step * step);
+    for (int it = 0; it < p_.max_iterations; ++it) {
+      std::vector<Pose2> cand;
+      for (int dt = -1; dt <= 1; ++dt) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            cand.push_back(
+                {best.x + dx * step, best.y + dy * step, NormalizeAngle(best.theta + dt * step_t)});
+          }
+        }
+      }
+      const std::vector<double> s = Score(obs, cand, floor);
+      out.candidates += static_cast<int>(cand.size());
+      std::size_t arg = 13;  // the centre (dx = dy = dt = 0) wins ties
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] > s[arg]) arg = i;
+      }
+      if (arg == 13) break;
+      best = cand[arg];
+    }
+    step *= 0.5;
+    step_t *= 0.5;
+  }
+  // Inlier share at the best pose (the reliability measure of Sec. III-D, on the reference).
+  const std::vector<double> ref = caster_->Scan(best, obs.fan);
+  int valid = 0, inliers = 0;
+  for (std::size_t j = 0; j < m.ranges.size(); ++j) {
+    if (!m.IsValid(j)) continue;
+    ++valid;
+    if (std::abs(m.ranges[j] - std::min(ref[j], m.range_max)) < p_.inlier_distance) ++inliers;
+  }
+  out.inlier_fraction = valid > 0 ? static_cast<double>(inliers) / valid : 0.0;
+  if (out.inlier_fraction >= p_.min_inlier_fraction) {
+    out.pose = best;
+    out.registered = true;
+  }
+  return out;
+}
+
+}  // namespace dsloc
