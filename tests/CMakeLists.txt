@@ -1,7 +1,8 @@
 # Unit and integration tests; the tree mirrors the sources (tests/core/... tests core/...).
-# dsloc_add_test(NAME SOURCES ... LIBS ...) makes one GoogleTest program registered with CTest.
+# dsloc_add_test(NAME SOURCES ... LIBS ... [LABELS ...]) makes one GoogleTest program registered
+# with CTest (LABELS, e.g. `long`, go on every test case it discovers).
 function(dsloc_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
@@ -10,7 +11,11 @@ function(dsloc_add_test name)
     DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DSLOC_DATASETS_DIR="${DSLOC_DATASETS_DIR}"
     DSLOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -23,3 +23,7 @@ foreach(scenario IN LISTS dsloc_example_scenarios)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.examples.${name} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
+
+# Multi-seed rates of the paper scenarios: minutes, so labelled `long`.
+dsloc_add_test(dsloc_paper_rates_tests SOURCES paper_rates_test.cc LIBS dsloc_scenarios
+               LABELS long)

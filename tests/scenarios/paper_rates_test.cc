@@ -1,0 +1,99 @@
+// Multi-seed rates of the paper scenarios (CTest label `long`). The printed rates are the
+// measured figures; the assertions are regression floors set from measurements with margin.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "scenarios/closed_loop.h"
+
+namespace dsloc {
+namespace {
+
+RunScenario Paper(const std::string& name) {
+  return LoadRunScenario(std::string(DSLOC_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml");
+}
+
+bool AllPass(const RunResult& r) {
+  for (const auto& c : r.checks) {
+    if (!c.pass) return false;
+  }
+  return true;
+}
+
+// Issue bar: 95 of 100 seeds. Measured on seeds 1..20: 16/20 (see the closing note); the floor
+// below only guards against regressions and does not claim the bar.
+TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
+  const RunScenario s = Paper("fig6_global_to_local");
+  int pass = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    pass += AllPass(RunClosedLoop(s, o)) ? 1 : 0;
+  }
+  std::printf("fig6_global_to_local: %d/20 seeds pass\n", pass);
+  EXPECT_GE(pass, 13);
+}
+
+// The marking sequence of Fig. 8 holds on every seed; the comparison with always-updating is
+// reported (max error in the crowd window, with and without status switching). Measured on
+// seeds 1..10: lower 8/10, not higher 9/10 (RISF alone is robust enough that always updating a
+// standing robot rarely hurts by much).
+TEST(PaperRates, Fig8CrowdOverSeeds) {
+  const RunScenario s = Paper("fig8_crowd");
+  int sequence = 0, lower = 0, not_higher = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    RunOptions with, without;
+    with.seed = without.seed = seed;
+    without.status_switching = false;
+    const RunResult a = RunClosedLoop(s, with), b = RunClosedLoop(s, without);
+    sequence += a.checks.front().pass ? 1 : 0;
+    auto window_max = [&](const RunResult& r) {
+      std::vector<UpdateRecord> u;
+      for (const auto& rec : r.records) u.push_back(rec.update);
+      return MaxPositionError(u, s.expect.error_from, s.expect.error_until);
+    };
+    const double ea = window_max(a), eb = window_max(b);
+    lower += ea < eb ? 1 : 0;
+    not_higher += ea <= eb ? 1 : 0;
+  }
+  std::printf("fig8_crowd: sequence %d/10, max error lower %d/10, not higher %d/10\n", sequence,
+              lower, not_higher);
+  EXPECT_EQ(sequence, 10);
+  EXPECT_GE(not_higher, 8);
+  EXPECT_GE(lower, 7);
+}
+
+// Paper Sec. III-B: ASF improves accuracy, above all orientation, in polygonal environments.
+// PSR1 in the office from a 0.4 m / 11 deg initial spread, 20 seeds, RISF alone vs RISF+ASF.
+TEST(PaperRates, AsfHelpsInThePolygonalOffice) {
+  double heading[2] = {0, 0}, position[2] = {0, 0};
+  for (int asf = 0; asf < 2; ++asf) {
+    RunScenario s = Paper("polygonal_office");
+    s.feature_map = asf == 1;
+    s.localizer.initial_sd_xy = 0.4;
+    s.localizer.initial_sd_theta = 0.2;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      RunOptions o;
+      o.seed = seed;
+      const RunResult r = RunClosedLoop(s, o);
+      double h = 0, p = 0;
+      int k = 0;
+      for (const auto& rec : r.records) {
+        if (rec.time <= 2.0) continue;
+        h += AngleDistance(rec.step.best.theta, rec.truth.theta);
+        p += Distance(rec.step.best, rec.truth);
+        ++k;
+      }
+      heading[asf] += h / k / 20.0;
+      position[asf] += p / k / 20.0;
+    }
+  }
+  std::printf("polygonal_office, mean over 20 seeds after 2 s: RISF %.3f deg / %.3f m, "
+              "RISF+ASF %.3f deg / %.3f m\n",
+              heading[0] * 57.29578, position[0], heading[1] * 57.29578, position[1]);
+  EXPECT_LT(heading[1], 0.5 * heading[0]);
+  EXPECT_LT(position[1], position[0]);
+}
+
+}  // namespace
+}  // namespace dsloc
