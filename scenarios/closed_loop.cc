@@ -22,6 +22,23 @@ void HashPose(Fnv1a& h, const Pose2& p) {
   h.AddDouble(p.theta);
 }
 
+// 1 per beam whose range error against `ref` exceeds `fraction` of the reference, as the
+// corruption ratio counts it (no return compared as range_max; invalid readings are not flagged).
+std::vector<std::uint8_t> CorruptedBeams(const LaserScan& scan, const std::vector<double>& ref,
+                                         double fraction) {
+  std::vector<std::uint8_t> out(scan.ranges.size(), 0);
+  const std::size_t n = std::min(scan.ranges.size(), ref.size());
+  for (std::size_t j = 0; j < n; ++j) {
+    const double z = scan.ranges[j];
+    const bool no_return = z == kNoReturn;
+    if (!no_return && !scan.IsValid(j)) continue;
+    const double zz = no_return ? scan.range_max : z;
+    const double rr = std::min(ref[j], scan.range_max);
+    out[j] = std::abs(zz - rr) / std::max(rr, 1e-9) > fraction ? 1 : 0;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string LoopRecordJson(const LoopRecord& r) {
@@ -73,7 +90,8 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
       if (sim.tick() == std::llround(k.at * sim.physics_hz())) sim.robot().Teleport(k.to);
     }
     sim.Command(scenario.scripted_motion ? scenario.sim.motion.At(sim.time()) : command);
-    for (const ScanEvent& e : sim.Step()) {
+    const std::vector<ScanEvent> events = sim.Step();
+    for (const ScanEvent& e : events) {
       if (e.laser != 0) continue;  // the localizer uses the first laser
       LoopRecord r;
       r.tick = e.tick;
@@ -106,9 +124,19 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
       if (!scenario.scripted_motion) {
         command = behaviour.Command(r.step, e.scan.scan, laser, r.time);
       }
+      if (options.record_samples) {
+        r.samples = localizer.samples();
+        const Pose2 at = r.step.position.value_or(r.step.best);
+        r.corrupted = CorruptedBeams(e.scan.scan, localizer.ReferenceRanges(at, e.scan.scan),
+                                     params.thresholds.range_error_fraction);
+        r.path = behaviour.path();
+        r.goal = behaviour.goal();
+      }
       if (options.on_update) options.on_update(r);
+      r.samples = SampleSet();
       result.records.push_back(std::move(r));
     }
+    if (options.on_step) options.on_step(sim, events);
   }
   result.sim_seconds = sim.time();
   result.trace_hash = hash.Digest();

@@ -11,6 +11,7 @@
 
 #include "core/discrete_status_localizer.h"
 #include "scenarios/run_scenario.h"
+#include "sim/simulation.h"
 
 namespace dsloc {
 
@@ -24,12 +25,21 @@ struct LoopRecord {
   int pedestrians = 0;
   int pedestrian_hits = 0;  // beams that truly hit a person (ground truth)
   UpdateRecord update;      // the checker's view
+  // Filled only when RunOptions::record_samples (renders); never part of the trace or its hash.
+  // `samples` is kept only in the record handed to on_update, not in RunResult::records.
+  SampleSet samples;                    // the localizer's samples after this update
+  std::vector<std::uint8_t> corrupted;  // per beam of the scan: 1 when judged corrupted
+  std::vector<Vec2> path;               // the behaviour's planned path after this update
+  std::optional<Vec2> goal;             // the behaviour's current goal
 };
 
 struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<bool> status_switching;  // override the scenario's
   std::function<void(const LoopRecord&)> on_update;  // called after every localizer update
+  bool record_samples = false;  // fill LoopRecord's samples, corrupted, path and goal
+  // Called after every simulation step with its scan events (after their updates); read only.
+  std::function<void(const Simulation&, const std::vector<ScanEvent>&)> on_step;
 };
 
 struct RunResult {

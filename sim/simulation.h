@@ -46,6 +46,7 @@ class Simulation {
   double dt() const { return dt_; }
   int physics_hz() const { return hz_; }
   RobotBody& robot() { return *robot_; }
+  const RobotBody& robot() const { return *robot_; }
   const Crowd& crowd() const { return crowd_; }
   const PhysicsWorld& world() const { return *world_; }
   // Ticks between two scans of laser i, and the tick phase it fires on.

@@ -7,6 +7,7 @@ target_sources(dsloc PRIVATE
   cmd_run.cc
   cmd_sim.cc
   main.cc
+  render_closed_loop.cc
   render_run.cc
 )
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})

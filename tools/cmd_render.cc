@@ -21,6 +21,7 @@
 #include "sim/render/video_file.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/render_closed_loop.h"
 #include "tools/render_run.h"
 
 namespace dsloc::cli {
@@ -84,7 +85,36 @@ class ProgressBar {
   int last_ = -1;
 };
 
-int Snapshot(const RenderOptions& o, const SimScenario& s, int w, int h) {
+// A scenario to render: simulation-only (dsloc sim) or closed loop (dsloc run).
+struct Renderable {
+  SimScenario sim;                  // the simulation part (duration, seed, physics rate)
+  std::optional<RunScenario> loop;  // set for closed-loop files
+  std::optional<std::uint64_t> seed;
+
+  FramedRunSummary Run(const FrameSchedule& schedule, const FrameCallback& on_frame) const {
+    if (!loop) return RunWithFrames(sim, schedule, on_frame);
+    RunScenario s = *loop;
+    s.sim.duration = sim.duration;
+    return RunClosedLoopWithFrames(s, schedule, on_frame, seed);
+  }
+};
+
+// Simulation-only files render as before; any other file must be a closed-loop scenario (its
+// error is the one reported: it knows every key).
+Renderable LoadRenderable(const std::string& path) {
+  Renderable r;
+  try {
+    r.sim = LoadSimScenario(path);
+    return r;
+  } catch (const InputError&) {
+  }
+  r.loop = LoadRunScenario(path);
+  r.sim = r.loop->sim;
+  return r;
+}
+
+int Snapshot(const RenderOptions& o, const Renderable& scenario, int w, int h) {
+  const SimScenario& s = scenario.sim;
   const double t = *o.snapshot;
   if (!std::isfinite(t) || t < 0.0 || t > s.duration) {
     throw InputError("--snapshot: time must be within the run, 0 .. " + std::to_string(s.duration) +
@@ -97,29 +127,34 @@ int Snapshot(const RenderOptions& o, const SimScenario& s, int w, int h) {
   RequireWritableFolder(o.output);
   FrameRenderer renderer(w, h);
   cv::Mat frame;
-  const FramedRunSummary r = RunWithFrames(
-      s, SnapshotSchedule(t), [&](std::int64_t, FrameContent c) { frame = renderer.Render(c); });
+  double shown = 0.0;
+  scenario.Run(SnapshotSchedule(t), [&](std::int64_t, FrameContent c) {
+    shown = c.time;
+    frame = renderer.Render(c);
+  });
   if (frame.empty()) throw InputError("--snapshot: no frame at " + std::to_string(t) + " s");
   std::vector<unsigned char> png;
-  cv::imencode(".png", frame, png);
+  cv::imencode(".png", frame, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
   WriteFileAtomically(o.output, std::string(png.begin(), png.end()));
-  std::cout << "snapshot      " << o.output << " at t = " << r.ticks * 1.0 / s.config.physics_hz
-            << " s (" << w << "x" << h << ")\n";
+  std::cout << "snapshot      " << o.output << " at t = " << shown << " s (" << w << "x" << h
+            << ")\n";
   return kExitOk;
 }
 
 int RunRenderCommand(const RenderOptions& o) {
   const auto [w, h] = ParseSize(o.size);
   if (o.every < 1) throw InputError("--every: expected an integer >= 1");
-  SimScenario s = LoadSimScenario(o.scenario);
+  Renderable scenario = LoadRenderable(o.scenario);
+  SimScenario& s = scenario.sim;
   if (o.seed) s.config.seed = *o.seed;
+  scenario.seed = o.seed;
   if (o.duration) {
     if (!(*o.duration > 0.0) || !std::isfinite(*o.duration)) {
       throw InputError("--duration: expected a finite number of seconds > 0");
     }
     s.duration = *o.duration;
   }
-  if (o.snapshot) return Snapshot(o, s, w, h);
+  if (o.snapshot) return Snapshot(o, scenario, w, h);
   if (o.output.empty() && o.frames_dir.empty()) {
     throw InputError("nothing to write: give -o VIDEO.mp4 and/or --frames-dir DIR");
   }
@@ -154,7 +189,7 @@ int RunRenderCommand(const RenderOptions& o) {
   });
   const auto t0 = std::chrono::steady_clock::now();
   const FramedRunSummary r =
-      RunWithFrames(s, schedule, [&](std::int64_t, FrameContent c) { pipeline.Submit(c); });
+      scenario.Run(schedule, [&](std::int64_t, FrameContent c) { pipeline.Submit(c); });
   pipeline.Finish();
   if (video) video->Commit();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -33,6 +33,10 @@ void SimFrameRecorder::OnScan(const ScanEvent& e) {
   has_scan_[i] = 1;
 }
 
+void SimFrameRecorder::MarkCorrupted(std::size_t laser, std::vector<std::uint8_t> corrupted) {
+  if (laser < latest_.size() && has_scan_[laser]) latest_[laser].corrupted = std::move(corrupted);
+}
+
 FrameContent SimFrameRecorder::Frame(const RobotBody& robot, const Crowd& crowd, double time) {
   FrameContent c;
   c.world = world_;

@@ -20,6 +20,8 @@ class SimFrameRecorder {
 
   // Keeps the scan as the latest of its laser (call for every ScanEvent a Step returns).
   void OnScan(const ScanEvent& e);
+  // Flags the beams of laser `laser`'s latest scan judged corrupted (until its next scan).
+  void MarkCorrupted(std::size_t laser, std::vector<std::uint8_t> corrupted);
   // The frame at the current state; also extends the trails.
   FrameContent Frame(const RobotBody& robot, const Crowd& crowd, double time);
   const std::shared_ptr<const WorldGeometry>& world() const { return world_; }

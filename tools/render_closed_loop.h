@@ -1,0 +1,26 @@
+// Runs a closed-loop scenario exactly as RunClosedLoop does and hands out frames with the live
+// localizer state (particles, estimate, marking, measures, path, goals, corrupted beams) at
+// video frame times, by observing the loop only. Source: dsloc issue 6; scenarios/closed_loop.h.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "scenarios/closed_loop.h"
+#include "tools/render_run.h"
+
+namespace dsloc::cli {
+
+// `c` with the localizer's state of update `r` (thresholds from `t`; trail of estimated poses).
+FrameContent WithLocalizerState(FrameContent c, const LoopRecord& r, const StatusThresholds& t,
+                                const std::vector<Vec2>& estimated_trail,
+                                const std::vector<Vec2>& goals);
+
+// Frame k shows the state after the first tick whose time is >= k / fps (frame 0: after tick 1,
+// the loop has no state before its first step). With a snapshot schedule the run ends right after
+// the frame. trace_hash is RunClosedLoop's (rendering never changes the run).
+FramedRunSummary RunClosedLoopWithFrames(const RunScenario& scenario, const FrameSchedule& schedule,
+                                         const FrameCallback& on_frame,
+                                         std::optional<std::uint64_t> seed = std::nullopt);
+
+}  // namespace dsloc::cli
