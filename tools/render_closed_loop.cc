@@ -11,6 +11,7 @@ namespace dsloc::cli {
 namespace {
 
 constexpr double kTrailStep = 0.02;  // m between two stored trail points, as SimFrameRecorder
+constexpr double kTrailJump = 1.0;   // m; a longer step between two updates starts a new trail
 
 std::int64_t TickAtOrAfter(double t, int hz) {
   return static_cast<std::int64_t>(std::ceil(t * hz - 1e-9));
@@ -66,7 +67,13 @@ FramedRunSummary RunClosedLoopWithFrames(const RunScenario& scenario, const Fram
   options.on_update = [&](const LoopRecord& r) {
     if (!on_frame) return;
     latest = r;
-    const Vec2 p = r.step.best.Translation();
+    // The trail follows the published position: while it is unknown (P17) the best sample
+    // jumps between look-alike places, and a jump (kidnapping, respread) starts a new trail.
+    if (!r.step.position) return;
+    const Vec2 p = r.step.position->Translation();
+    if (!estimated_trail.empty() && (estimated_trail.back() - p).Norm() > kTrailJump) {
+      estimated_trail.clear();
+    }
     if (estimated_trail.empty() || (estimated_trail.back() - p).Norm() >= kTrailStep) {
       estimated_trail.push_back(p);
     }

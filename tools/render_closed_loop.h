@@ -11,7 +11,9 @@
 
 namespace dsloc::cli {
 
-// `c` with the localizer's state of update `r` (thresholds from `t`; trail of estimated poses).
+// `c` with the localizer's state of update `r`: samples as particles, the best estimate, marking,
+// measures against the thresholds `t`, planned path, `goals`, and `estimated_trail` (the positions
+// the net published).
 FrameContent WithLocalizerState(FrameContent c, const LoopRecord& r, const StatusThresholds& t,
                                 const std::vector<Vec2>& estimated_trail,
                                 const std::vector<Vec2>& goals);
