@@ -126,9 +126,14 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
       }
       if (options.record_samples) {
         r.samples = localizer.samples();
-        const Pose2 at = r.step.position.value_or(r.step.best);
-        r.corrupted = CorruptedBeams(e.scan.scan, localizer.ReferenceRanges(at, e.scan.scan),
-                                     params.thresholds.range_error_fraction);
+        // Against the published position, as the corruption ratio is measured against the
+        // dead-reckoning pose; none while the position is unknown (P17: the ratio is undefined).
+        r.corrupted.assign(e.scan.scan.ranges.size(), 0);
+        if (r.step.position) {
+          r.corrupted =
+              CorruptedBeams(e.scan.scan, localizer.ReferenceRanges(*r.step.position, e.scan.scan),
+                             params.thresholds.range_error_fraction);
+        }
         r.path = behaviour.path();
         r.goal = behaviour.goal();
       }

@@ -28,7 +28,8 @@ struct LoopRecord {
   // Filled only when RunOptions::record_samples (renders); never part of the trace or its hash.
   // `samples` is kept only in the record handed to on_update, not in RunResult::records.
   SampleSet samples;                    // the localizer's samples after this update
-  std::vector<std::uint8_t> corrupted;  // per beam of the scan: 1 when judged corrupted
+  std::vector<std::uint8_t> corrupted;  // per beam: 1 when its range error at the published
+                                        // position is > range_error_fraction (0s while P17)
   std::vector<Vec2> path;               // the behaviour's planned path after this update
   std::optional<Vec2> goal;             // the behaviour's current goal
 };

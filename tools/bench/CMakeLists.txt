@@ -13,7 +13,10 @@ dsloc_add_benchmark(dsloc_sim_bench SOURCES sim_bench.cc LIBS dsloc_sim)
 target_compile_definitions(dsloc_sim_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dsloc_add_benchmark(core_filter_update_bench SOURCES core_filter_update_bench.cc LIBS dsloc_core)
 
-dsloc_add_benchmark(render_bench SOURCES render_bench.cc LIBS dsloc_render)
+dsloc_add_benchmark(render_bench
+  SOURCES render_bench.cc ${PROJECT_SOURCE_DIR}/tools/render_closed_loop.cc
+          ${PROJECT_SOURCE_DIR}/tools/render_run.cc
+  LIBS dsloc_render dsloc_scenarios)
 target_compile_definitions(render_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 dsloc_add_benchmark(dsloc_scenario_bench SOURCES scenario_bench.cc LIBS dsloc_scenarios)

@@ -1,75 +1,52 @@
-// Benchmark: frames per second of render + MP4 (mp4v) encode at 1280x720 in the exhibition hall
-// with 1000 particles and Jinny's 181-beam scan (issue 6: bar >= 100 fps, target >= 200 fps).
-// The particles are synthetic (around the robot) until the localizer fills them. Source: dsloc.
+// Benchmark: frames per second of render + MP4 (mp4v) encode at 1280x720 of the real closed-loop
+// fig6_global_to_local state: 1000 samples (global search), Jinny's 181-beam scan with corrupted
+// flags, marking, measures, goals (issue 6: bar >= 100 fps, target >= 200 fps). Source: dsloc.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
-#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
-#include "core/random.h"
-#include "robots/robot_yaml.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
-#include "sim/render/sim_frame_recorder.h"
 #include "sim/render/video_file.h"
-#include "sim/simulation.h"
-#include "sim/world_yaml.h"
+#include "tools/render_closed_loop.h"
 
 namespace dsloc {
 
 constexpr int kW = 1280, kH = 720, kFrames = 90;
+constexpr double kFps = 30.0, kFrom = 4.0;  // 90 frames from 4 s: 1000 samples, net in P17
 
-// 90 consecutive frames (3 s at 30 fps) of Jinny driving through the hall among 12 walkers, each
-// with 1000 particles scattered around the true pose and a marking and measures to draw.
+// 90 consecutive video frames (3 s at 30 fps) of the fig6 closed loop, as `dsloc render` builds
+// them.
 const std::vector<FrameContent>& Contents() {
   static const std::vector<FrameContent> contents = [] {
-    SimConfig c;
-    c.world = LoadWorld(DSLOC_SOURCE_DIR "/sim/worlds/exhibition_hall.yaml");
-    c.robot = LoadRobot(DSLOC_SOURCE_DIR "/robots/jinny.yaml");
-    c.start = {4.0, 6.5, 1.5707963};
-    c.seed = 3;
-    for (int i = 0; i < 12; ++i) {
-      WalkerSpec w;
-      const double lane = 1.2 + 7.6 * ((i * 37) % 100) / 100.0;
-      w.start = {lane, 2.0 + 2.6 * i};
-      w.route = {{lane, 33.5}, {10.0 - lane, 33.5}, {10.0 - lane, 1.5}, {lane, 1.5}};
-      c.crowd.walkers.push_back(w);
-    }
-    Simulation sim(c);
-    SimFrameRecorder recorder(sim.world(), c.robot, c.seed, "render_bench");
-    Rng rng(11);
+    RunScenario s = LoadRunScenario(DSLOC_SOURCE_DIR "/scenarios/paper/fig6_global_to_local.yaml");
+    const double until = kFrom + kFrames / kFps;
+    s.sim.duration = until;
     std::vector<FrameContent> out;
-    sim.Command({0.6, 0.0, 0.15});
-    while (static_cast<int>(out.size()) < kFrames) {
-      for (const ScanEvent& e : sim.Step()) recorder.OnScan(e);
-      if (sim.tick() % 3 != 0) continue;  // 100 Hz physics, 33.3 Hz frames
-      const RobotBody& robot = sim.robot();
-      FrameContent f = recorder.Frame(robot, sim.crowd(), sim.time());
-      const Pose2 p = robot.TruePose();
-      for (int i = 0; i < 1000; ++i) {
-        f.particles.push_back({{p.x + rng.Normal(0.0, 0.8), p.y + rng.Normal(0.0, 0.8),
-                                p.theta + rng.Normal(0.0, 0.4)},
-                               rng.Uniform()});
+    cli::RunClosedLoopWithFrames(s, cli::VideoSchedule(until, kFps),
+                                 [&](std::int64_t k, FrameContent c) {
+                                   if (k >= static_cast<std::int64_t>(kFrom * kFps))
+                                     out.push_back(std::move(c));
+                                 });
+    std::size_t particles = 0, beams = 0, corrupted = 0;
+    for (const FrameContent& c : out) {
+      particles += c.particles.size();
+      for (const ScanDraw& d : c.scans) {
+        beams += d.scan.ranges.size();
+        for (auto f : d.corrupted) corrupted += f;
       }
-      f.estimated_pose = Pose2{p.x + 0.1, p.y - 0.05, p.theta + 0.05};
-      f.marking = std::vector<std::string>{"P2", "P3", "P5", "P7", "P10", "P12", "P16"};
-      f.measures.variance_m2 = 1.44;
-      f.measures.reliability = 0.99;
-      f.measures.corruption = 0.013;
-      if (!f.scans.empty()) {
-        f.scans[0].corrupted.assign(f.scans[0].scan.ranges.size(), 0);
-        for (std::size_t b = 0; b < f.scans[0].corrupted.size(); b += 7)
-          f.scans[0].corrupted[b] = 1;
-      }
-      out.push_back(std::move(f));
     }
+    std::fprintf(
+        stderr, "fig6 frames %zu, per frame: %.0f particles, %.0f beams (%.1f corrupted)\n",
+        out.size(), static_cast<double>(particles) / out.size(),
+        static_cast<double>(beams) / out.size(), static_cast<double>(corrupted) / out.size());
     return out;
   }();
   return contents;
