@@ -6,6 +6,7 @@ target_sources(dsloc_core PRIVATE
   feature_map.cc
   himm.cc
   map_builder.cc
+  map_compare.cc
   motion_model.cc
   occupancy_grid.cc
   particle_filter.cc

@@ -72,6 +72,8 @@ MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderPar
       if (r.registered) {
         pose = r.pose * mount_inv;
         ++out.registered;
+      } else if (r.novel) {
+        ++out.novel;
       } else {
         ++out.rejected;
         add = false;  // a rejected scan (e.g. a person in front of the laser) stays out of the

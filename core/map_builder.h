@@ -36,7 +36,8 @@ struct MapBuildResult {
   OccupancyGrid grid{1, 1, 0.05};
   FeatureMap features;
   int registered = 0;  // scans whose registration was accepted
-  int rejected = 0;    // scans that kept the odometry prediction
+  int rejected = 0;    // scans whose match was rejected (prediction kept, not added)
+  int novel = 0;       // scans seeing mostly unmapped space (prediction kept, added)
 };
 
 // Progress callback: (scans done, total).

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/himm.h"
+
 namespace dsloc {
 namespace {
 
@@ -36,28 +38,42 @@ LaserScan MatchScan(const LaserScan& s, int stride, double max_range, double bia
 
 ScanRegistrar::ScanRegistrar(const RegistrationParams& params) : p_(params) {}
 
-void ScanRegistrar::Add(const Pose2& pose, const LaserScan& scan) {
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) continue;
-    const double a = pose.theta + scan.BeamAngle(i);
-    const double r = scan.ranges[i];
-    const int x = static_cast<int>(std::floor((pose.x + r * std::cos(a)) / p_.resolution));
-    const int y = static_cast<int>(std::floor((pose.y + r * std::sin(a)) / p_.resolution));
-    // An end point within dedup_radius cells of a reference cell adds evidence to that cell
-    // instead of a new one: later scans cannot thicken (and so shift) walls already mapped.
-    auto found = hits_.end();
-    const int rad = p_.dedup_radius;
-    for (int dy = -rad; dy <= rad && found == hits_.end(); ++dy) {
-      for (int dx = -rad; dx <= rad && found == hits_.end(); ++dx) {
-        const auto it = hits_.find(Key(x + dx, y + dy));
-        if (it != hits_.end() && it->second > 0) found = it;
+void ScanRegistrar::AddCell(int x, int y) {
+  // An end point within dedup_radius cells of a reference cell adds evidence to that cell
+  // instead of a new one (0 disables this).
+  const int rad = p_.dedup_radius;
+  for (int dy = -rad; dy <= rad; ++dy) {
+    for (int dx = -rad; dx <= rad; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const auto it = hits_.find(Key(x + dx, y + dy));
+      if (it != hits_.end()) {
+        ++it->second;
+        return;
       }
     }
-    if (found != hits_.end()) {
-      ++found->second;
-    } else {
-      hits_[Key(x, y)] = 1;
+  }
+  ++hits_[Key(x, y)];
+}
+
+void ScanRegistrar::Add(const Pose2& pose, const LaserScan& scan) {
+  const double inv = 1.0 / p_.resolution;
+  std::optional<Vec2> previous;  // the last end point, in lattice cells
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) {
+      previous.reset();
+      continue;
     }
+    const double a = pose.theta + scan.BeamAngle(i);
+    const double r = scan.ranges[i];
+    const Vec2 q{(pose.x + r * std::cos(a)) * inv, (pose.y + r * std::sin(a)) * inv};
+    // Consecutive end points closer than connect_gap are joined: a wall seen at 20 m has its
+    // points 0.35 m apart, and rays cast against the reference must not slip between them.
+    if (previous && ((q - *previous).Norm() * p_.resolution) < p_.connect_gap) {
+      const std::vector<CellIndex> cells = TraverseCells(*previous, q);
+      for (std::size_t k = 1; k + 1 < cells.size(); ++k) AddCell(cells[k].x, cells[k].y);
+    }
+    AddCell(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)));
+    previous = q;
   }
   ++added_;
   ++since_rebuild_;
@@ -91,12 +107,17 @@ std::vector<double> ScanRegistrar::Score(const Observation& obs, const std::vect
   sp.risf.floor = floor;
   const bool asf = p_.use_asf && !obs.lines.empty() && !features_.lines.empty();
   const MapContext ctx{*window_, *caster_, asf ? &features_ : nullptr};
-  return MakeSimilarity(asf ? "risf+asf" : "risf", ctx, sp)->Score(obs, poses);
+  const std::string name = p_.similarity == "risf" && asf ? "risf+asf" : p_.similarity;
+  return MakeSimilarity(name, ctx, sp)->Score(obs, poses);
 }
 
 RegistrationResult ScanRegistrar::Register(const Pose2& predicted, const LaserScan& scan) {
-  RegistrationResult out{predicted, false, 0.0, 0};
-  if (added_ == 0) return out;
+  RegistrationResult out;
+  out.pose = predicted;
+  if (added_ == 0) {
+    out.novel = true;
+    return out;
+  }
   const double quarter = 0.25 * p_.window;
   if (!window_ || since_rebuild_ >= p_.rebuild_every ||
       std::abs(predicted.x - window_centre_.x) > quarter ||
@@ -120,8 +141,12 @@ RegistrationResult ScanRegistrar::Register(const Pose2& predicted, const LaserSc
       for (int dt = -1; dt <= 1; ++dt) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
-            cand.push_back(
-                {best.x + dx * step, best.y + dy * step, NormalizeAngle(best.theta + dt * step_t)});
+            const Pose2 c{best.x + dx * step, best.y + dy * step,
+                          NormalizeAngle(best.theta + dt * step_t)};
+            const bool inside = std::abs(c.x - predicted.x) <= p_.max_correction_xy &&
+                                std::abs(c.y - predicted.y) <= p_.max_correction_xy &&
+                                AngleDistance(c.theta, predicted.theta) <= p_.max_correction_theta;
+            cand.push_back(inside ? c : best);  // outside: the centre again (never wins)
           }
         }
       }
@@ -137,16 +162,22 @@ RegistrationResult ScanRegistrar::Register(const Pose2& predicted, const LaserSc
     step *= 0.5;
     step_t *= 0.5;
   }
-  // Inlier share at the best pose (the reliability measure of Sec. III-D, on the reference).
+  // Overlap: matched beams whose reference ray hits something; inliers: overlap beams within
+  // inlier_distance (the reliability measure of Sec. III-D, against the reference).
   const std::vector<double> ref = caster_->Scan(best, obs.fan);
-  int valid = 0, inliers = 0;
+  int valid = 0, overlap = 0, inliers = 0;
   for (std::size_t j = 0; j < m.ranges.size(); ++j) {
     if (!m.IsValid(j)) continue;
     ++valid;
-    if (std::abs(m.ranges[j] - std::min(ref[j], m.range_max)) < p_.inlier_distance) ++inliers;
+    if (!(ref[j] < m.range_max)) continue;
+    ++overlap;
+    if (std::abs(m.ranges[j] - ref[j]) < p_.inlier_distance) ++inliers;
   }
-  out.inlier_fraction = valid > 0 ? static_cast<double>(inliers) / valid : 0.0;
-  if (out.inlier_fraction >= p_.min_inlier_fraction) {
+  out.overlap_fraction = valid > 0 ? static_cast<double>(overlap) / valid : 0.0;
+  out.inlier_fraction = overlap > 0 ? static_cast<double>(inliers) / overlap : 0.0;
+  if (out.overlap_fraction < p_.min_overlap_fraction) {
+    out.novel = true;  // mostly unseen space: keep the prediction, but add the scan
+  } else if (out.inlier_fraction >= p_.min_inlier_fraction) {
     out.pose = best;
     out.registered = true;
   }

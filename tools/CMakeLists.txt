@@ -2,11 +2,14 @@
 add_executable(dsloc)
 target_sources(dsloc PRIVATE
   cli_common.cc
+  cmd_map.cc
   cmd_net.cc
   cmd_render.cc
+  cmd_replay.cc
   cmd_run.cc
   cmd_sim.cc
   main.cc
+  map_inputs.cc
   render_closed_loop.cc
   render_run.cc
 )

@@ -7,9 +7,11 @@
 
 #include "core/io/input_error.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_map.h"
 #include "tools/cmd_net.h"
 #include "tools/cmd_run.h"
 #include "tools/cmd_render.h"
+#include "tools/cmd_replay.h"
 #include "tools/cmd_sim.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
   dsloc::cli::AddRenderCommand(app, exit_code);
   dsloc::cli::AddNetCommand(app, exit_code);
   dsloc::cli::AddRunCommand(app, exit_code);
+  dsloc::cli::AddMapCommand(app, exit_code);
+  dsloc::cli::AddReplayCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,178 @@
+// `dsloc map build` and `dsloc map compare`: registration + HIMM maps, and map agreement.
+// Source: dsloc issue 5; Lee & Chung (2006) Sec. II-C and Fig. 5.
+#include "tools/cmd_map.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/io/input_error.h"
+#include "core/io/map_server.h"
+#include "core/map_builder.h"
+#include "core/map_compare.h"
+#include "core/trajectory_error.h"
+#include "tools/cli_common.h"
+#include "tools/map_inputs.h"
+
+namespace dsloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
+void SaveMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
+  const fs::path target = fs::absolute(yaml_path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  std::error_code ec;
+  fs::create_directories(tmp, ec);
+  if (ec) throw InputError(yaml_path + ": cannot write beside it: " + ec.message());
+  const fs::path tmp_yaml = tmp / target.filename();
+  SaveMapServerMap(grid, tmp_yaml.string());
+  const fs::path pgm = fs::path(tmp_yaml).replace_extension(".pgm");
+  fs::rename(pgm, fs::path(target).replace_extension(".pgm"), ec);
+  if (!ec) fs::rename(tmp_yaml, target, ec);
+  fs::remove_all(tmp);
+  if (ec) throw InputError(yaml_path + ": cannot write: " + ec.message());
+}
+
+struct BuildOptions {
+  std::string input, output, himm = "modified", poses = "registered";
+  double resolution = 0.05;
+  bool no_registration = false, skip_malformed = false, json = false;
+};
+
+int RunBuild(const BuildOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const MapSource src = LoadMapSource(o.input, o.skip_malformed);
+  MapBuilderParams p;
+  p.himm = o.himm == "original" ? OriginalHimm() : ModifiedHimm();
+  p.registrar.resolution = o.resolution;
+  p.laser_mount = src.laser_mount;
+  // The map frame is the reference frame at the first scan, so that maps and trajectories
+  // compare with those of the reference poses directly.
+  p.initial_pose = src.reference.front();
+  p.registration = !o.no_registration && o.poses == "registered";
+  MapBuildResult r;
+  if (o.poses == "reference") {
+    r.poses = src.reference;
+    r.grid = GridFromPoses(src.inputs, r.poses, p);
+  } else {
+    const int n = static_cast<int>(src.inputs.size());
+    r = BuildMap(src.inputs, p, [n](int done, int) {
+      if (done % 100 == 0 || done == n)
+        std::cerr << "\rmap build: " << done << "/" << n << std::flush;
+    });
+    std::cerr << "\n";
+  }
+  SaveMapAtomically(r.grid, o.output);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const TrajectoryError ate = CompareTrajectories(r.poses, src.reference);
+  std::optional<MapAgreement> truth;
+  std::size_t phantom = 0;  // occupied cells farther than 2 truth cells from any obstacle
+  if (src.truth) {
+    truth = CompareOccupied(r.grid, *src.truth);
+    phantom = truth->built_occupied - CompareOccupied(r.grid, *src.truth, 2).built_matched;
+  }
+  if (o.json) {
+    std::cout << "{\"input\":" << JsonString(o.input) << ",\"output\":" << JsonString(o.output)
+              << ",\"scans\":" << src.inputs.size() << ",\"registered\":" << r.registered
+              << ",\"rejected\":" << r.rejected << ",\"himm\":" << JsonString(o.himm)
+              << ",\"occupied_cells\":" << r.grid.CountOf(Cell::kOccupied)
+              << ",\"ate_mean_m\":" << Fixed(ate.mean, 4)
+              << ",\"ate_rmse_m\":" << Fixed(ate.rmse, 4) << ",\"ate_max_m\":" << Fixed(ate.max, 4);
+    if (truth) {
+      std::cout << ",\"truth_f1\":" << Fixed(truth->f1, 4)
+                << ",\"truth_precision\":" << Fixed(truth->precision, 4)
+                << ",\"truth_recall\":" << Fixed(truth->recall, 4)
+                << ",\"phantom_cells\":" << phantom;
+    }
+    std::cout << ",\"skipped_lines\":" << src.skipped_lines
+              << ",\"wall_seconds\":" << Fixed(wall, 3) << "}\n";
+  } else {
+    std::cout << "scans       " << src.inputs.size() << " (" << r.registered << " registered, "
+              << r.rejected << " kept the odometry prediction)\n"
+              << "map         " << o.output << " (" << r.grid.width() << " x " << r.grid.height()
+              << " cells, " << r.grid.CountOf(Cell::kOccupied) << " occupied, " << o.himm
+              << " HIMM)\n"
+              << "trajectory  vs reference poses: mean " << Fixed(ate.mean, 3) << " m, RMSE "
+              << Fixed(ate.rmse, 3) << " m, max " << Fixed(ate.max, 3) << " m\n";
+    if (truth) {
+      std::cout << "truth grid  F1 " << Fixed(truth->f1, 3) << " (precision "
+                << Fixed(truth->precision, 3) << ", recall " << Fixed(truth->recall, 3) << "), "
+                << phantom << " occupied cells > 2 cells from any obstacle\n";
+    }
+    if (src.skipped_lines > 0) std::cout << "skipped     " << src.skipped_lines << " lines\n";
+    std::cout << "time        " << Fixed(wall, 2) << " s\n";
+  }
+  return kExitOk;
+}
+
+struct CompareOptions {
+  std::string built, reference, diff;
+  int tolerance = 1;
+  bool json = false;
+};
+
+int RunCompare(const CompareOptions& o) {
+  const OccupancyGrid built = LoadMapServerMap(o.built);
+  const OccupancyGrid ref = LoadMapServerMap(o.reference);
+  const MapAgreement a = CompareOccupied(built, ref, o.tolerance);
+  const std::string diff =
+      o.diff.empty() ? fs::path(o.built).replace_extension("").string() + "_diff.png" : o.diff;
+  std::vector<uchar> png;
+  cv::imencode(".png", DifferenceImage(built, ref, o.tolerance), png);
+  WriteFileAtomically(diff, std::string(png.begin(), png.end()));
+  if (o.json) {
+    std::cout << "{\"built_occupied\":" << a.built_occupied
+              << ",\"reference_occupied\":" << a.reference_occupied
+              << ",\"precision\":" << Fixed(a.precision, 4) << ",\"recall\":" << Fixed(a.recall, 4)
+              << ",\"f1\":" << Fixed(a.f1, 4) << ",\"difference_png\":" << JsonString(diff)
+              << "}\n";
+  } else {
+    std::cout << "occupied    built " << a.built_occupied << ", reference " << a.reference_occupied
+              << " (within " << o.tolerance << " cell)\n"
+              << "precision   " << Fixed(a.precision, 3) << "\nrecall      " << Fixed(a.recall, 3)
+              << "\nF1          " << Fixed(a.f1, 3) << "\n"
+              << "difference  " << diff << " (black both, red built only, blue reference only)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddMapCommand(CLI::App& app, int& exit_code) {
+  CLI::App* map = app.add_subcommand("map", "Build maps from logs or simulations, compare maps");
+  map->require_subcommand(1);
+  auto b = std::make_shared<BuildOptions>();
+  CLI::App* build = map->add_subcommand("build", "Scan registration + HIMM -> map_server map");
+  build->add_option("input", b->input, "CARMEN log (.log, .gz) or sim scenario (.yaml)")
+      ->required();
+  build->add_option("-o,--output", b->output, "map YAML (a PGM is written beside it)")->required();
+  build->add_option("--himm", b->himm, "original (0..15, GRO) or modified (unbounded)")
+      ->check(CLI::IsMember({"original", "modified"}));
+  build->add_option("--poses", b->poses, "registered, or reference (the log's corrected poses)")
+      ->check(CLI::IsMember({"registered", "reference"}));
+  build->add_flag("--no-registration", b->no_registration, "odometry poses only");
+  build->add_option("--resolution", b->resolution, "m per cell")->check(CLI::PositiveNumber);
+  build->add_flag("--skip-malformed", b->skip_malformed, "skip and count malformed log lines");
+  build->add_flag("--json", b->json, "machine-readable summary");
+  build->callback([b, &exit_code]() { exit_code = RunBuild(*b); });
+  auto c = std::make_shared<CompareOptions>();
+  CLI::App* cmp = map->add_subcommand("compare", "Occupied-cell precision/recall/F1 + diff PNG");
+  cmp->add_option("built", c->built, "map YAML")->required();
+  cmp->add_option("reference", c->reference, "map YAML")->required();
+  cmp->add_option("--diff", c->diff, "difference PNG (default: <built>_diff.png)");
+  cmp->add_option("--tolerance", c->tolerance, "cells")->check(CLI::NonNegativeNumber);
+  cmp->add_flag("--json", c->json, "machine-readable summary");
+  cmp->callback([c, &exit_code]() { exit_code = RunCompare(*c); });
+}
+
+}  // namespace dsloc::cli

@@ -1,0 +1,60 @@
+// Map inputs from CARMEN logs (raw ODOM interpolated, FLASER reference poses) or a sim scenario.
+// Source: dsloc issue 5; sim/simulation.h ScanEvents.
+#include "tools/map_inputs.h"
+
+#include <cmath>
+
+#include "core/io/carmen_log.h"
+#include "core/io/input_error.h"
+#include "scenarios/sim_scenario.h"
+#include "sim/simulation.h"
+
+namespace dsloc::cli {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+MapSource FromSim(const std::string& path) {
+  const SimScenario s = LoadSimScenario(path);
+  Simulation sim(s.config);
+  MapSource out;
+  if (!s.config.robot.lasers.empty()) out.laser_mount = s.config.robot.lasers.front().pose;
+  const auto total = static_cast<std::int64_t>(std::llround(s.duration * sim.physics_hz()));
+  while (sim.tick() < total) {
+    sim.Command(s.motion.At(sim.time()));
+    for (const ScanEvent& e : sim.Step()) {
+      if (e.laser != 0) continue;
+      out.inputs.push_back({e.odometry_pose, e.scan.scan});
+      out.reference.push_back(e.true_pose);
+      out.times.push_back(sim.time());
+    }
+  }
+  out.truth = sim.world().Rasterize(0.05, 0.5);
+  return out;
+}
+
+MapSource FromLog(const std::string& path, bool skip_malformed) {
+  CarmenReadOptions opt;
+  opt.skip_malformed = skip_malformed;
+  const CarmenLog log = ReadCarmenLog(path, opt);
+  if (log.scans.empty()) throw InputError(path + ": no laser scans in the log");
+  MapSource out;
+  out.skipped_lines = log.skipped_lines;
+  for (const CarmenScan& s : log.scans) {
+    out.inputs.push_back({s.odometry, s.scan});
+    out.reference.push_back(s.laser_pose);
+    out.times.push_back(s.timestamp - log.scans.front().timestamp);
+  }
+  return out;
+}
+
+}  // namespace
+
+MapSource LoadMapSource(const std::string& path, bool skip_malformed) {
+  if (EndsWith(path, ".yaml") || EndsWith(path, ".yml")) return FromSim(path);
+  return FromLog(path, skip_malformed);
+}
+
+}  // namespace dsloc::cli
