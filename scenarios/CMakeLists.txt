@@ -9,3 +9,4 @@ target_sources(dsloc_scenarios PRIVATE
   sim_scenario.cc
 )
 target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim PRIVATE dsloc_warnings)
+add_subdirectory(sweep)

@@ -16,6 +16,9 @@ target_sources(dsloc PRIVATE
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_render CLI11::CLI11 dsloc_warnings)
+# dsloc sweep: the SQLite results store lives here, not in core.
+target_sources(dsloc PRIVATE cmd_sweep.cc sweep_plot.cc sweep_report.cc sweep_runner.cc sweep_store.cc)
+target_link_libraries(dsloc PRIVATE SQLite::SQLite3 opencv_core opencv_imgproc opencv_imgcodecs)
 
 if(DSLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

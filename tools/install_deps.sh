@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpugixml-dev
   libosmesa6-dev
+  libsqlite3-dev parallel
 )
 
 missing=()

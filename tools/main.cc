@@ -13,6 +13,7 @@
 #include "tools/cmd_render.h"
 #include "tools/cmd_replay.h"
 #include "tools/cmd_sim.h"
+#include "tools/cmd_sweep.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"dsloc: discrete-status-based localization test bench (Lee & Chung 2006)"};
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   dsloc::cli::AddRunCommand(app, exit_code);
   dsloc::cli::AddMapCommand(app, exit_code);
   dsloc::cli::AddReplayCommand(app, exit_code);
+  dsloc::cli::AddSweepCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,7 +7,26 @@ dsloc_add_test(dsloc_cli_tests
 target_compile_definitions(dsloc_cli_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_tests dsloc)
 
+# dsloc sweep: CLI tests; shards through GNU parallel and through a single-node Slurm (exit 77:
+# skipped, with the reason in the test output); every shipped sweep spec must validate.
+dsloc_add_test(dsloc_cli_sweep_tests SOURCES cli_sweep_test.cc LIBS dsloc_core)
+target_compile_definitions(dsloc_cli_sweep_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_cli_sweep_tests dsloc)
+foreach(script IN ITEMS sweep_parallel sweep_slurm)
+  add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_test.sh
+           $<TARGET_FILE:dsloc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${script})
+  set_tests_properties(${script} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()
+file(GLOB dsloc_sweep_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/sweeps/*.yaml)
+foreach(spec IN LISTS dsloc_sweep_specs)
+  get_filename_component(name ${spec} NAME_WE)
+  add_test(NAME sweep_spec.${name} COMMAND dsloc sweep plan ${spec})
+endforeach()
+
 # dsloc map build/compare and replay (issue 5): bad input and the simulated Fig. 5 experiment.
 dsloc_add_test(dsloc_cli_map_tests SOURCES cli_map_test.cc LIBS dsloc_core ZLIB::ZLIB)
 target_compile_definitions(dsloc_cli_map_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_map_tests dsloc)
+dsloc_add_test(dsloc_cli_map_real_log_tests SOURCES cli_map_real_log_test.cc LIBS dsloc_core)
+target_compile_definitions(dsloc_cli_map_real_log_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_cli_map_real_log_tests dsloc)

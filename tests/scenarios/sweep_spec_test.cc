@@ -1,0 +1,119 @@
+// The sweep library: spec expansion order, shards, the spec hash, overrides, and jobs that give
+// the same result serially and on two threads at once. Source: scenarios/sweeps/README.md.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "scenarios/sweep/sweep_job.h"
+#include "scenarios/sweep/sweep_overrides.h"
+#include "scenarios/sweep/sweep_spec.h"
+#include "tests/tools/sweep_fixture.h"
+
+namespace dsloc {
+namespace {
+
+using ::testing::HasSubstr;
+using testing_sweep::TestDir;
+using testing_sweep::TinySpec;
+using testing_sweep::Write;
+
+TEST(SweepSpec, ExpandsScenarioMajorThenGridThenSeeds) {
+  const std::string dir = TestDir();
+  const SweepSpec spec = LoadSweepSpec(TinySpec(dir, "spec.yaml", 3));
+  ASSERT_EQ(spec.points.size(), 4u);
+  EXPECT_EQ(spec.parameters,
+            (std::vector<std::string>{"crowd.size", "thresholds.corruption_percent"}));
+  const auto jobs = PlanSweep(spec);
+  ASSERT_EQ(jobs.size(), 12u);
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(jobs[i].id, static_cast<int>(i));
+  EXPECT_EQ(jobs[0].seed, 1u);
+  EXPECT_EQ(jobs[2].seed, 3u);
+  EXPECT_EQ(FormatPoint(jobs[3].point), "crowd.size=2 thresholds.corruption_percent=30");
+  EXPECT_EQ(PointJson(jobs[11].point), "{\"crowd.size\":2,\"thresholds.corruption_percent\":50}");
+  // Shards partition the jobs.
+  std::multiset<int> ids;
+  for (int k = 0; k < 5; ++k) {
+    for (const auto& j : ShardJobs(jobs, k, 5)) ids.insert(j.id);
+  }
+  EXPECT_EQ(ids.size(), jobs.size());
+  EXPECT_EQ(std::set<int>(ids.begin(), ids.end()).size(), jobs.size());
+}
+
+TEST(SweepSpec, HashFollowsTheScenarioTextAndTheSeeds) {
+  const std::string dir = TestDir();
+  const std::string path = TinySpec(dir);
+  const std::uint64_t h = LoadSweepSpec(path).hash;
+  EXPECT_EQ(LoadSweepSpec(path).hash, h);
+  EXPECT_NE(LoadSweepSpec(TinySpec(dir, "three.yaml", 3)).hash, h);
+  std::ofstream(dir + "tiny.yaml", std::ios::app) << "# edited\n";
+  EXPECT_NE(LoadSweepSpec(path).hash, h);
+}
+
+TEST(SweepSpec, ListAndRangeAxes) {
+  const std::string dir = TestDir();
+  TinySpec(dir);
+  const SweepSpec s = LoadSweepSpec(Write(dir + "l.yaml",
+      "scenarios: [tiny.yaml]\n"
+      "grid: {thresholds.variance_m2: {from: 10, to: 30, step: 10}}\n"
+      "list: [{laser.noise_sd: 0.02}, {odometry.slip_k: 0.01, samples.local: 50}]\n"
+      "seeds: [4]\n"));
+  ASSERT_EQ(s.points.size(), 6u);
+  EXPECT_EQ(FormatPoint(s.points[0]), "laser.noise_sd=0.02 thresholds.variance_m2=10");
+  EXPECT_EQ(FormatPoint(s.points[5]),
+            "odometry.slip_k=0.01 samples.local=50 thresholds.variance_m2=30");
+  const std::string both = Write(dir + "b.yaml",
+      "scenarios: [tiny.yaml]\ngrid: {samples.local: [50]}\nlist: [{samples.local: 60}]\n"
+      "seeds: [1]\n");
+  try {
+    LoadSweepSpec(both);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("samples.local is in both grid and list"));
+  }
+}
+
+TEST(SweepOverrides, SetTheScenarioFields) {
+  const std::string dir = TestDir();
+  const RunScenario base = LoadRunScenario(testing_sweep::TinyScenario(dir));
+  auto with = [&](const std::string& name, double v) {
+    OverrideResult r = ApplyOverride(base, name, v);
+    EXPECT_EQ(r.error, "") << name;
+    return r.scenario;
+  };
+  EXPECT_EQ(with("thresholds.corruption_percent", 35).localizer.thresholds.corruption_percent, 35);
+  EXPECT_EQ(with("thresholds.variance_m2", 12).localizer.counts.variance_m2, 12);
+  EXPECT_EQ(with("samples.global", 321).localizer.counts.global_samples, 321);
+  EXPECT_EQ(with("laser.noise_sd", 0.04).sim.config.robot.lasers.front().noise_sd, 0.04);
+  EXPECT_EQ(with("odometry.wheel_base_scale", 1.02).sim.config.robot.odometry.wheel_base_scale, 1.02);
+  EXPECT_EQ(with("crowd.size", 1).sim.config.crowd.walkers.size(), 1u);
+  EXPECT_THAT(ApplyOverride(base, "crowd.size", 3).error, HasSubstr("only 2 pedestrians"));
+  EXPECT_THAT(ApplyOverride(base, "samples.local", 5).error, HasSubstr("[10, 100000]"));
+  EXPECT_THAT(ApplyOverride(base, "thresholds.range_error_fraction", 0).error, HasSubstr("(0, 1]"));
+}
+
+TEST(SweepJob, SameResultSeriallyAndOnTwoThreadsAtOnce) {
+  const std::string dir = TestDir();
+  const SweepSpec spec = LoadSweepSpec(TinySpec(dir));
+  const RunScenario base = LoadRunScenario(spec.scenario_paths[0]);
+  const auto jobs = PlanSweep(spec);
+  const SweepJobResult a = RunSweepJob(base, jobs[2]), b = RunSweepJob(base, jobs[3]);
+  EXPECT_NE(a.trace_hash, b.trace_hash);  // another seed
+  SweepJobResult ta, tb;
+  std::thread t1([&] { ta = RunSweepJob(base, jobs[2]); });
+  std::thread t2([&] { tb = RunSweepJob(base, jobs[3]); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(ta.trace_hash, a.trace_hash);
+  EXPECT_EQ(tb.trace_hash, b.trace_hash);
+  EXPECT_EQ(ta.metrics, a.metrics);
+  // The corruption threshold does not reach the trace below the corruption ratio (~21 % here)...
+  EXPECT_EQ(RunSweepJob(base, jobs[6]).trace_hash, a.trace_hash);
+  // ...but a crowd of 0 changes the world.
+  EXPECT_NE(RunSweepJob(base, jobs[0]).trace_hash, a.trace_hash);
+}
+
+}  // namespace
+}  // namespace dsloc
