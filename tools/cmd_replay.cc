@@ -46,7 +46,7 @@ int RunReplay(const ReplayOptions& o) {
                               o.seed);
   std::string last;
   std::optional<double> first_p16;
-  std::vector<Pose2> est, ref;
+  std::vector<Pose2> est, ref, est16, ref16;  // after the first P16; while in P16
   std::string timeline_json;
   for (std::size_t i = 0; i < src.inputs.size(); ++i) {
     const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
@@ -67,21 +67,30 @@ int RunReplay(const ReplayOptions& o) {
       est.push_back(s.best);
       ref.push_back(src.reference[i]);
     }
+    if (s.source == PositionSource::kLocalizer) {
+      est16.push_back(s.best);
+      ref16.push_back(src.reference[i]);
+    }
     if (!o.quiet && (i + 1) % 100 == 0)
       std::cerr << "replay: " << i + 1 << "/" << src.inputs.size() << "\n";
   }
   const TrajectoryError e = CompareTrajectories(est, ref);
+  const TrajectoryError e16 = CompareTrajectories(est16, ref16);
   if (o.json) {
     std::cout << "{\"scans\":" << src.inputs.size()
               << ",\"first_p16_s\":" << (first_p16 ? Fixed(*first_p16, 3) : "null")
               << ",\"error_after_p16\":{\"mean\":" << Fixed(e.mean, 4)
               << ",\"rmse\":" << Fixed(e.rmse, 4) << ",\"max\":" << Fixed(e.max, 4)
-              << ",\"count\":" << e.count << "},\"timeline\":[" << timeline_json << "]}\n";
+              << ",\"count\":" << e.count << "},\"error_in_p16\":{\"mean\":" << Fixed(e16.mean, 4)
+              << ",\"rmse\":" << Fixed(e16.rmse, 4) << ",\"max\":" << Fixed(e16.max, 4)
+              << ",\"count\":" << e16.count << "},\"timeline\":[" << timeline_json << "]}\n";
   } else {
     std::cout << "scans        " << src.inputs.size() << "\n"
               << "first P16    " << (first_p16 ? Fixed(*first_p16, 2) + " s" : "never") << "\n"
               << "error after first P16 (" << e.count << " scans): mean " << Fixed(e.mean, 3)
-              << " m, RMSE " << Fixed(e.rmse, 3) << " m, max " << Fixed(e.max, 3) << " m\n";
+              << " m, RMSE " << Fixed(e.rmse, 3) << " m, max " << Fixed(e.max, 3) << " m\n"
+              << "error while P16 (" << e16.count << " scans): mean " << Fixed(e16.mean, 3)
+              << " m, RMSE " << Fixed(e16.rmse, 3) << " m, max " << Fixed(e16.max, 3) << " m\n";
   }
   return kExitOk;
 }

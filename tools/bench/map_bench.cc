@@ -1,0 +1,66 @@
+// Benchmarks of map building: registration per scan as the reference grows, and the whole Intel
+// Research Lab log. Source: dsloc issue 5 (cost must not grow quadratically with the scan count).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/io/carmen_log.h"
+#include "core/map_builder.h"
+#include "core/scan_registration.h"
+
+namespace dsloc {
+namespace {
+
+const CarmenLog& IntelLog() {
+  static const CarmenLog log =
+      ReadCarmenLog(std::string(DSLOC_DATASETS_DIR) + "/carmen/intel-corrected.log.gz");
+  return log;
+}
+
+bool HaveLogs(benchmark::State& state) {
+  if (std::filesystem::exists(std::string(DSLOC_DATASETS_DIR) + "/carmen/intel-corrected.log.gz")) {
+    return true;
+  }
+  state.SkipWithError("no CARMEN logs in DSLOC_DATASETS_DIR");
+  return false;
+}
+
+// Registration of one scan after `range(0)` previous scans were added (reference poses): the
+// per-scan cost should stay flat as the number of previous scans grows.
+void BM_RegisterAfterPreviousScans(benchmark::State& state) {
+  if (!HaveLogs(state)) return;
+  const CarmenLog& log = IntelLog();
+  const auto previous = static_cast<std::size_t>(state.range(0));
+  ScanRegistrar reg{RegistrationParams{}};
+  for (std::size_t i = 0; i < previous; ++i) reg.Add(log.scans[i].laser_pose, log.scans[i].scan);
+  const CarmenScan& s = log.scans[previous];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(reg.Register(s.laser_pose, s.scan));
+  }
+  state.counters["reference_cells"] = static_cast<double>(reg.reference_cells());
+}
+BENCHMARK(BM_RegisterAfterPreviousScans)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(300)
+    ->Arg(600)
+    ->Arg(900)
+    ->Unit(benchmark::kMillisecond);
+
+// The whole Intel log: raw odometry + registration + modified HIMM + feature map.
+void BM_BuildIntelMap(benchmark::State& state) {
+  if (!HaveLogs(state)) return;
+  std::vector<MapInput> in;
+  for (const CarmenScan& s : IntelLog().scans) in.push_back({s.odometry, s.scan});
+  MapBuilderParams p;
+  p.initial_pose = IntelLog().scans.front().laser_pose;
+  for (auto _ : state) benchmark::DoNotOptimize(BuildMap(in, p).registered);
+  state.counters["scans"] = static_cast<double>(in.size());
+}
+BENCHMARK(BM_BuildIntelMap)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace dsloc
+
+BENCHMARK_MAIN();
