@@ -2,6 +2,7 @@
 // Source: Lee & Chung (2006) Sec. III (status measures, Petri-net-based action selection).
 #include "core/discrete_status_localizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -155,6 +156,14 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
   std::vector<double> combined(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) combined[i] = samples[i].weight * scores[i];
   const NormalizedWeights w = Normalize(combined);
+  double mean_score = 0.0;
+  for (double v : scores) mean_score += std::isfinite(v) && v > 0.0 ? v : 0.0;
+  mean_score /= std::max<std::size_t>(1, scores.size());
+  const bool augmented = params_.augmented_alpha_slow > 0.0 && params_.augmented_alpha_fast > 0.0;
+  if (augmented) {
+    w_slow_ = w_slow_ == 0.0 ? mean_score : w_slow_ + params_.augmented_alpha_slow * (mean_score - w_slow_);
+    w_fast_ = w_fast_ == 0.0 ? mean_score : w_fast_ + params_.augmented_alpha_fast * (mean_score - w_fast_);
+  }
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].weight = w.weights[i];
   filter_.SetSamples(samples);
   const double n = static_cast<double>(samples.size());
@@ -164,6 +173,17 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
     return w.degenerate;
   }
   filter_.Resample(resample_rng_);
+  const double random_fraction =
+      augmented && w_slow_ > 0.0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
+  const int random_count =
+      static_cast<int>(std::floor(random_fraction * static_cast<double>(filter_.samples().size())));
+  if (random_count > 0) {
+    SampleSet mixed = filter_.samples();
+    const SampleSet fresh = InitUniformFree(map_, random_count, init_rng_);
+    std::copy(fresh.begin(), fresh.end(), mixed.end() - random_count);
+    for (Sample& q : mixed) q.weight = 1.0 / static_cast<double>(mixed.size());
+    filter_.SetSamples(std::move(mixed));
+  }
   if (params_.roughening_xy > 0.0 || params_.roughening_theta > 0.0) {
     // While the estimate is not reliable (P8) the jitter grows by `unreliable_roughening`, so a
     // cloud that collapsed next to the true pose can still creep onto it.
@@ -182,6 +202,7 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
 
 void DiscreteStatusLocalizer::Respread() {
   filter_.SetSamples(InitUniformFree(map_, params_.counts.global_samples, init_rng_));
+  w_slow_ = w_fast_ = 0.0;
   lost_count_ = 0;
   updated_at_odometry_.reset();
 }

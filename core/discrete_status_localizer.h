@@ -80,6 +80,7 @@ class DiscreteStatusLocalizer {
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
   int lost_count_ = 0;
+  double w_slow_ = 0.0, w_fast_ = 0.0;  // Augmented MCL score averages
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
 };

@@ -44,6 +44,12 @@ struct LocalizerParams {
   // range-error fraction LONGER than the reference cannot come from people; when this percentage
   // of them is exceeded while tracking, the estimate is counted as inconsistent (lost detector).
   double inconsistent_long_percent = 10.0;
+  // Beyond the paper: Augmented MCL (Thrun et al., PR Table 8.3, as AMCL's recovery_alpha_*).
+  // Short- and long-term averages of the mean sample score; at each resampling a fraction
+  // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a
+  // wrong convergence or a kidnapping brings fresh hypotheses. 0 disables it.
+  double augmented_alpha_slow = 0.0;
+  double augmented_alpha_fast = 0.0;
   // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",
   // Gordon et al. 1993) so a robot standing still keeps sample diversity and its estimate keeps
   // improving instead of freezing on duplicated samples. 0 disables it.

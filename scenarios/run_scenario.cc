@@ -61,6 +61,10 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
       m.NumberOr("roughening_deg", p.roughening_theta / kDeg, Range::NonNegative()) * kDeg;
   p.unreliable_roughening =
       m.NumberOr("unreliable_roughening", p.unreliable_roughening, Range::Between(0.0, 100.0));
+  p.augmented_alpha_slow =
+      m.NumberOr("augmented_alpha_slow", p.augmented_alpha_slow, Range::Between(0.0, 1.0));
+  p.augmented_alpha_fast =
+      m.NumberOr("augmented_alpha_fast", p.augmented_alpha_fast, Range::Between(0.0, 1.0));
   p.update_min_translation =
       m.NumberOr("update_min_translation", p.update_min_translation, Range::NonNegative());
   p.update_min_rotation =

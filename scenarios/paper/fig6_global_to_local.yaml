@@ -13,13 +13,16 @@ localization:
   samples: {global: 1000, local: 300}
   # Global search in a hall with look-alike places: more motion noise than for tracking, a
   # larger jitter while the estimate is unreliable (P8) so a cloud that collapsed next to the
-  # true pose can still reach it, and a patient lost detector.
+  # true pose can still reach it, a patient lost detector, and Augmented MCL's random samples
+# when the scores fall (fresh hypotheses after a wrong convergence).
   motion_noise: [0.1, 0.1, 0.1, 0.1]
   roughening_xy: 0.01
   roughening_deg: 0.3
   unreliable_roughening: 8
   resample_ess_fraction: 0.3
   lost_after_updates: 25
+  augmented_alpha_slow: 0.01
+  augmented_alpha_fast: 0.2
 behaviour:
   goals: [[4.2, 27.9], [5.0, 8.0]]
   speed: 0.5
