@@ -20,7 +20,7 @@ bool AllPass(const RunResult& r) {
   return true;
 }
 
-// Issue bar: 95 of 100 seeds. Measured on seeds 1..20: 16/20 (see the closing note); the floor
+// Issue bar: 95 of 100 seeds. Measured on seeds 1..20: 17/20, 1..40: 32/40; the floor
 // below only guards against regressions and does not claim the bar.
 TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   const RunScenario s = Paper("fig6_global_to_local");
