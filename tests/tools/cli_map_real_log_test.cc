@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <ostream>
 
 #include "tests/tools/cli_map_json.h"
 #include "tests/tools/cli_run.h"
@@ -24,6 +25,9 @@ struct LogCase {
   double max_ate_mean;  // m, registered trajectory vs reference poses
   double min_f1;        // registered map vs reference-pose map, within one cell
 };
+
+// Printed in CTest names (the default would print the bytes, a pointer among them).
+void PrintTo(const LogCase& c, std::ostream* os) { *os << c.name; }
 
 class RealLog : public testing::TestWithParam<LogCase> {};
 
