@@ -75,8 +75,8 @@ int Plan(const SweepCliOptions& o) {
                     HexDigest(spec.hash) + "\",\"jobs\":[";
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       const auto& j = jobs[i];
-      s += std::string(i ? "," : "") + "{\"id\":" + std::to_string(j.id) + ",\"scenario\":" +
-           JsonString(spec.scenarios[static_cast<std::size_t>(j.scenario)]) +
+      s += std::string(i ? "," : "") + "{\"id\":" + std::to_string(j.id) +
+           ",\"scenario\":" + JsonString(spec.scenarios[static_cast<std::size_t>(j.scenario)]) +
            ",\"overrides\":" + PointJson(j.point) + ",\"seed\":" + std::to_string(j.seed) + "}";
     }
     std::cout << s << "]}\n";
@@ -156,9 +156,9 @@ int Merge(const SweepCliOptions& o) {
     const auto m = s.Meta();
     if (!m) throw InputError(in + ": empty results store (no sweep)");
     if (meta && meta->spec_hash != m->spec_hash) {
-      throw InputError(in + ": spec hash " + m->spec_hash + " (" + m->spec_file + ") differs from " +
-                       o.inputs.front() + "'s " + meta->spec_hash + " (" + meta->spec_file +
-                       "): refusing to merge different sweeps");
+      throw InputError(in + ": spec hash " + m->spec_hash + " (" + m->spec_file +
+                       ") differs from " + o.inputs.front() + "'s " + meta->spec_hash + " (" +
+                       meta->spec_file + "): refusing to merge different sweeps");
     }
     meta = m;
     add(in, s);
@@ -240,15 +240,15 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   merge->add_option("inputs", o->inputs, "Shard stores")->required();
   merge->add_option("-o,--out", o->out, "Merged store")->required();
   merge->callback([o, &exit_code] { exit_code = Merge(*o); });
-  CLI::App* report = sweep->add_subcommand(
-      "report", "Success rate and metric quantiles per parameter value");
+  CLI::App* report =
+      sweep->add_subcommand("report", "Success rate and metric quantiles per parameter value");
   report->add_option("store", o->spec, "Results store")->required();
   report->add_option("--csv", o->csv, "Write the summary as CSV");
   report->add_option("--plot", o->plot, "Write plots as PNG");
   report->add_option("--metric", o->metric, "Error metric of the plot (default max_error_m)");
   report->callback([o, &exit_code] { exit_code = Report(*o); });
-  CLI::App* rows = sweep->add_subcommand(
-      "rows", "Print every row but its wall time (compare stores with diff)");
+  CLI::App* rows =
+      sweep->add_subcommand("rows", "Print every row but its wall time (compare stores with diff)");
   rows->add_option("store", o->spec, "Results store")->required();
   rows->callback([o, &exit_code] { exit_code = Rows(*o); });
 }

@@ -4,18 +4,17 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <stdexcept>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace dsloc::cli {
 namespace {
 
 constexpr int kPanelW = 520, kPanelH = 300, kLeft = 70, kRight = 20, kTop = 36, kBottom = 48;
 
-const cv::Scalar kColors[] = {{200, 90, 30}, {40, 40, 210}, {40, 160, 40},
+const cv::Scalar kColors[] = {{200, 90, 30},  {40, 40, 210},  {40, 160, 40},
                               {160, 40, 160}, {20, 140, 200}, {90, 90, 90}};
 
 std::string Short(double v) {
@@ -99,8 +98,8 @@ std::string SweepPlotPng(const SweepMeta& meta, const std::vector<SweepGroup>& g
       const cv::Rect box(static_cast<int>(pi) * kPanelW + kLeft, row * kPanelH + kTop,
                          kPanelW - kLeft - kRight, kPanelH - kTop - kBottom);
       const Axes a{box, x0, x1, 0.0, row == 0 ? 100.0 : (ymax > 0 ? ymax * 1.1 : 1.0)};
-      Frame(img, a, row == 0 ? "success rate (%)" : error_metric + ": median, 10-90 %",
-            params[pi], xs);
+      Frame(img, a, row == 0 ? "success rate (%)" : error_metric + ": median, 10-90 %", params[pi],
+            xs);
       for (std::size_t si = 0; si < scenarios.size(); ++si) {
         const cv::Scalar color = kColors[si % std::size(kColors)];
         std::vector<cv::Point> line;

@@ -106,9 +106,8 @@ std::string SweepReportTable(const SweepMeta& meta, const std::vector<SweepGroup
            Pad(Fixed(g.SuccessPercent(), 0) + " %", 9);
     for (std::size_t k = 0; k < g.metrics.size(); ++k) {
       const MetricQuantiles& q = g.metrics[k];
-      const std::string cell = q.n == 0 ? "-"
-                                        : Fixed(q.p50, 3) + " [" + Fixed(q.p10, 3) + ", " +
-                                              Fixed(q.p90, 3) + "]";
+      const std::string cell =
+          q.n == 0 ? "-" : Fixed(q.p50, 3) + " [" + Fixed(q.p10, 3) + ", " + Fixed(q.p90, 3) + "]";
       out += "  " + Pad(cell, std::max<std::size_t>(meta.metrics[k].size(), 24));
     }
     out += "\n";

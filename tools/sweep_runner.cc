@@ -32,8 +32,7 @@ struct Shared {
   std::atomic<int> failed{0};
 };
 
-SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResult& r,
-                 double wall) {
+SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResult& r, double wall) {
   SweepRow row;
   row.job_id = job.id;
   row.scenario = spec.scenarios[static_cast<std::size_t>(job.scenario)];
@@ -81,8 +80,10 @@ SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResul
 std::string Duration(double s) {
   char buf[64];
   const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
   return buf;
 }
 
@@ -104,8 +105,8 @@ SweepRunStats RunSweepWorkers(const SweepSpec& spec, const std::vector<RunScenar
   const auto t0 = Clock::now();
   if (pending.empty()) return stats;
   workers = std::max(1, std::min(workers, static_cast<int>(pending.size())));
-  void* mem = mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
-                   -1, 0);
+  void* mem =
+      mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (mem == MAP_FAILED) throw std::runtime_error("mmap failed");
   Shared* shared = new (mem) Shared;
   std::vector<pid_t> children;
@@ -143,7 +144,7 @@ SweepRunStats RunSweepWorkers(const SweepSpec& spec, const std::vector<RunScenar
   stats.job_seconds = static_cast<double>(shared->job_ns.load()) * 1e-9;
   stats.failed = stats.failed || shared->failed.load() != 0;
   stats.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (progress) {
+  if (progress && shown != stats.finished) {
     Progress(stats.finished, static_cast<int>(pending.size()), stats.wall_seconds, tty);
     if (tty) std::cerr << "\n";
   }

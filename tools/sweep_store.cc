@@ -50,8 +50,10 @@ class Statement {
   }
   void Int(int i, std::int64_t v) { sqlite3_bind_int64(s_, i, v); }
   void Real(int i, std::optional<double> v) {
-    if (v) sqlite3_bind_double(s_, i, *v);
-    else sqlite3_bind_null(s_, i);
+    if (v)
+      sqlite3_bind_double(s_, i, *v);
+    else
+      sqlite3_bind_null(s_, i);
   }
   bool Step() {
     const int rc = sqlite3_step(s_);
@@ -149,14 +151,18 @@ void SweepStore::Bind(const SweepMeta& meta) {
   for (const auto& m : meta.metrics) columns += ", " + Quote("m." + m) + " REAL";
   Exec("BEGIN IMMEDIATE");
   try {
-    Exec("CREATE TABLE sweep(spec_hash TEXT PRIMARY KEY, spec_file TEXT NOT NULL, "
-         "parameters TEXT NOT NULL, metrics TEXT NOT NULL, jobs INTEGER NOT NULL)");
-    Exec("CREATE TABLE jobs(spec_hash TEXT NOT NULL, job_id INTEGER NOT NULL, scenario TEXT NOT "
-         "NULL, seed INTEGER NOT NULL, params TEXT NOT NULL, pass INTEGER NOT NULL, trace_hash "
-         "TEXT NOT NULL, wall_seconds REAL NOT NULL" + columns + ", UNIQUE(spec_hash, job_id))");
-    Exec("CREATE TABLE checks(spec_hash TEXT NOT NULL, job_id INTEGER NOT NULL, idx INTEGER NOT "
-         "NULL, name TEXT NOT NULL, pass INTEGER NOT NULL, detail TEXT NOT NULL, "
-         "UNIQUE(spec_hash, job_id, idx))");
+    Exec(
+        "CREATE TABLE sweep(spec_hash TEXT PRIMARY KEY, spec_file TEXT NOT NULL, "
+        "parameters TEXT NOT NULL, metrics TEXT NOT NULL, jobs INTEGER NOT NULL)");
+    Exec(
+        "CREATE TABLE jobs(spec_hash TEXT NOT NULL, job_id INTEGER NOT NULL, scenario TEXT NOT "
+        "NULL, seed INTEGER NOT NULL, params TEXT NOT NULL, pass INTEGER NOT NULL, trace_hash "
+        "TEXT NOT NULL, wall_seconds REAL NOT NULL" +
+        columns + ", UNIQUE(spec_hash, job_id))");
+    Exec(
+        "CREATE TABLE checks(spec_hash TEXT NOT NULL, job_id INTEGER NOT NULL, idx INTEGER NOT "
+        "NULL, name TEXT NOT NULL, pass INTEGER NOT NULL, detail TEXT NOT NULL, "
+        "UNIQUE(spec_hash, job_id, idx))");
     Statement ins(db_, "INSERT INTO sweep VALUES (?, ?, ?, ?, ?)");
     ins.Text(1, meta.spec_hash);
     ins.Text(2, meta.spec_file);
@@ -263,8 +269,9 @@ std::vector<SweepRow> SweepStore::Rows() const {
     for (std::size_t k = 0; k < m.metrics.size(); ++k) r.metrics.push_back(q.ColReal(i++));
     rows.push_back(r);
   }
-  Statement c(db_, "SELECT job_id, name, pass, detail FROM checks WHERE spec_hash = ? "
-                   "ORDER BY job_id, idx");
+  Statement c(db_,
+              "SELECT job_id, name, pass, detail FROM checks WHERE spec_hash = ? "
+              "ORDER BY job_id, idx");
   c.Text(1, m.spec_hash);
   std::size_t at = 0;
   while (c.Step()) {

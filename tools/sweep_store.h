@@ -47,7 +47,8 @@ class SweepStore {
 
   // The store's spec, if it has one.
   std::optional<SweepMeta> Meta() const;
-  // Creates the tables for `meta`, or checks that the store holds the same spec (InputError if not).
+  // Creates the tables for `meta`, or checks that the store holds the same spec (InputError if
+  // not).
   void Bind(const SweepMeta& meta);
   std::set<std::int64_t> FinishedJobs() const;
   // Commits one row (job and checks) in one transaction; false when the job was already there.

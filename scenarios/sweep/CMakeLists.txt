@@ -3,5 +3,6 @@ target_sources(dsloc_scenarios PRIVATE
   sweep_job.cc
   sweep_metrics.cc
   sweep_overrides.cc
+  sweep_points.cc
   sweep_spec.cc
 )

@@ -1,5 +1,6 @@
 // Runs one sweep job and checks its expectations.
-// Source: dsloc sweep schema (scenarios/sweeps/README.md); scenarios/README.md (beats_always_update).
+// Source: dsloc sweep schema (scenarios/sweeps/README.md); scenarios/README.md
+// (beats_always_update).
 #include "scenarios/sweep/sweep_job.h"
 
 #include <algorithm>
@@ -49,9 +50,9 @@ SweepJobResult RunSweepJob(const RunScenario& base, const SweepJob& job) {
     plain.status_switching = false;
     const double with = WindowMaxError(run, s.expect);
     const double without = WindowMaxError(RunClosedLoop(s, plain), s.expect);
-    out.checks.push_back({"max error below the always-update run", with < without,
-                          Metres(with) + " with status switching vs " + Metres(without) +
-                              " without"});
+    out.checks.push_back(
+        {"max error below the always-update run", with < without,
+         Metres(with) + " with status switching vs " + Metres(without) + " without"});
   }
   for (const auto& c : out.checks) out.pass = out.pass && c.pass;
   out.metrics = ComputeSweepMetrics(run);

@@ -10,9 +10,14 @@ namespace dsloc {
 
 const std::vector<std::string>& SweepMetricNames() {
   static const std::vector<std::string> names = {
-      "final_error_m",          "final_angle_error_deg",   "max_error_m",
-      "first_p16_s",            "max_corruption_percent",  "min_reliability_percent",
-      "skipped_update_percent", "sim_seconds",
+      "final_error_m",
+      "final_angle_error_deg",
+      "max_error_m",
+      "first_p16_s",
+      "max_corruption_percent",
+      "min_reliability_percent",
+      "skipped_update_percent",
+      "sim_seconds",
   };
   return names;
 }
@@ -23,7 +28,8 @@ std::vector<std::optional<double>> ComputeSweepMetrics(const RunResult& r) {
   for (const auto& rec : r.records) {
     const UpdateRecord& u = rec.update;
     if (std::isfinite(u.corruption_percent)) {
-      max_corruption = std::max(max_corruption.value_or(u.corruption_percent), u.corruption_percent);
+      max_corruption =
+          std::max(max_corruption.value_or(u.corruption_percent), u.corruption_percent);
     }
     if (std::isfinite(u.reliability_percent)) {
       min_reliability =
@@ -37,11 +43,11 @@ std::vector<std::optional<double>> ComputeSweepMetrics(const RunResult& r) {
     if (a) final_angle = std::abs(*a) * 180.0 / std::numbers::pi;
   }
   const std::optional<double> skipped_percent =
-      r.records.empty() ? std::nullopt
-                        : std::optional<double>(100.0 * skipped /
-                                                static_cast<double>(r.records.size()));
-  return {final_error,     final_angle,     r.max_error,   r.first_p16, max_corruption,
-          min_reliability, skipped_percent, r.sim_seconds};
+      r.records.empty()
+          ? std::nullopt
+          : std::optional<double>(100.0 * skipped / static_cast<double>(r.records.size()));
+  return {final_error,    final_angle,     r.max_error,     r.first_p16,
+          max_corruption, min_reliability, skipped_percent, r.sim_seconds};
 }
 
 }  // namespace dsloc

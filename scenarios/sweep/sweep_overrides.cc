@@ -69,7 +69,8 @@ std::string CheckOverrideValue(const std::string& name, double v) {
       return v >= 0.5 && v <= 2.0 ? "" : "a scale factor in [0.5, 2]";
     case Kind::kCount: {
       const bool integral = std::floor(v) == v;
-      if (name == "crowd.size") return integral && v >= 0 && v <= 10000 ? "" : "an integer in [0, 10000]";
+      if (name == "crowd.size")
+        return integral && v >= 0 && v <= 10000 ? "" : "an integer in [0, 10000]";
       return integral && v >= 10 && v <= 100000 ? "" : "an integer in [10, 100000]";
     }
   }

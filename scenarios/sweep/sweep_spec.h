@@ -1,5 +1,6 @@
 // A parameter sweep: base scenarios, a grid and/or list of parameter overrides, seeds, metrics,
-// and the deterministic job list they expand to. Source: dsloc sweep schema (scenarios/sweeps/README.md).
+// and the deterministic job list they expand to. Source: dsloc sweep schema
+// (scenarios/sweeps/README.md).
 #pragma once
 
 #include <cstdint>
@@ -18,9 +19,9 @@ struct SweepSpec {
   std::vector<std::string> scenario_paths;  // resolved beside the spec
   std::vector<SweepPoint> points;           // grid x list, in spec order
   std::vector<std::uint64_t> seeds;
-  std::vector<std::string> metrics;         // kept in the store, a subset of SweepMetricNames()
-  std::vector<std::string> parameters;      // every overridden name, sorted
-  std::uint64_t hash = 0;                   // of the scenarios' text, points, seeds and metrics
+  std::vector<std::string> metrics;     // kept in the store, a subset of SweepMetricNames()
+  std::vector<std::string> parameters;  // every overridden name, sorted
+  std::uint64_t hash = 0;               // of the scenarios' text, points, seeds and metrics
 };
 
 struct SweepJob {

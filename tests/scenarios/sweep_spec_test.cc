@@ -1,5 +1,7 @@
 // The sweep library: spec expansion order, shards, the spec hash, overrides, and jobs that give
 // the same result serially and on two threads at once. Source: scenarios/sweeps/README.md.
+#include "scenarios/sweep/sweep_spec.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,7 +11,6 @@
 
 #include "scenarios/sweep/sweep_job.h"
 #include "scenarios/sweep/sweep_overrides.h"
-#include "scenarios/sweep/sweep_spec.h"
 #include "tests/tools/sweep_fixture.h"
 
 namespace dsloc {
@@ -55,18 +56,20 @@ TEST(SweepSpec, HashFollowsTheScenarioTextAndTheSeeds) {
 TEST(SweepSpec, ListAndRangeAxes) {
   const std::string dir = TestDir();
   TinySpec(dir);
-  const SweepSpec s = LoadSweepSpec(Write(dir + "l.yaml",
-      "scenarios: [tiny.yaml]\n"
-      "grid: {thresholds.variance_m2: {from: 10, to: 30, step: 10}}\n"
-      "list: [{laser.noise_sd: 0.02}, {odometry.slip_k: 0.01, samples.local: 50}]\n"
-      "seeds: [4]\n"));
+  const SweepSpec s = LoadSweepSpec(
+      Write(dir + "l.yaml",
+            "scenarios: [tiny.yaml]\n"
+            "grid: {thresholds.variance_m2: {from: 10, to: 30, step: 10}}\n"
+            "list: [{laser.noise_sd: 0.02}, {odometry.slip_k: 0.01, samples.local: 50}]\n"
+            "seeds: [4]\n"));
   ASSERT_EQ(s.points.size(), 6u);
   EXPECT_EQ(FormatPoint(s.points[0]), "laser.noise_sd=0.02 thresholds.variance_m2=10");
   EXPECT_EQ(FormatPoint(s.points[5]),
             "odometry.slip_k=0.01 samples.local=50 thresholds.variance_m2=30");
-  const std::string both = Write(dir + "b.yaml",
-      "scenarios: [tiny.yaml]\ngrid: {samples.local: [50]}\nlist: [{samples.local: 60}]\n"
-      "seeds: [1]\n");
+  const std::string both =
+      Write(dir + "b.yaml",
+            "scenarios: [tiny.yaml]\ngrid: {samples.local: [50]}\nlist: [{samples.local: 60}]\n"
+            "seeds: [1]\n");
   try {
     LoadSweepSpec(both);
     ADD_FAILURE() << "no error";
@@ -87,7 +90,8 @@ TEST(SweepOverrides, SetTheScenarioFields) {
   EXPECT_EQ(with("thresholds.variance_m2", 12).localizer.counts.variance_m2, 12);
   EXPECT_EQ(with("samples.global", 321).localizer.counts.global_samples, 321);
   EXPECT_EQ(with("laser.noise_sd", 0.04).sim.config.robot.lasers.front().noise_sd, 0.04);
-  EXPECT_EQ(with("odometry.wheel_base_scale", 1.02).sim.config.robot.odometry.wheel_base_scale, 1.02);
+  EXPECT_EQ(with("odometry.wheel_base_scale", 1.02).sim.config.robot.odometry.wheel_base_scale,
+            1.02);
   EXPECT_EQ(with("crowd.size", 1).sim.config.crowd.walkers.size(), 1u);
   EXPECT_THAT(ApplyOverride(base, "crowd.size", 3).error, HasSubstr("only 2 pedestrians"));
   EXPECT_THAT(ApplyOverride(base, "samples.local", 5).error, HasSubstr("[10, 100000]"));

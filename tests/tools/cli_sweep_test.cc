@@ -39,13 +39,16 @@ TEST(CliSweep, PlanListsJobsInADeterministicOrder) {
   const auto a = RunCli("sweep plan " + spec);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_THAT(a.out, HasSubstr("8 jobs"));
-  EXPECT_THAT(a.out, HasSubstr("0\ttiny.yaml\tseed 1\tcrowd.size=0 thresholds.corruption_percent=30"));
-  EXPECT_THAT(a.out, HasSubstr("7\ttiny.yaml\tseed 2\tcrowd.size=2 thresholds.corruption_percent=50"));
+  EXPECT_THAT(a.out,
+              HasSubstr("0\ttiny.yaml\tseed 1\tcrowd.size=0 thresholds.corruption_percent=30"));
+  EXPECT_THAT(a.out,
+              HasSubstr("7\ttiny.yaml\tseed 2\tcrowd.size=2 thresholds.corruption_percent=50"));
   EXPECT_EQ(a.out, RunCli("sweep plan " + spec).out);
   const auto j = RunCli("sweep plan " + spec + " --json --shard 1/3");
   ASSERT_EQ(j.exit_code, 0) << j.err;
-  EXPECT_THAT(j.out, HasSubstr("{\"id\":1,\"scenario\":\"tiny.yaml\",\"overrides\":"
-                               "{\"crowd.size\":0,\"thresholds.corruption_percent\":30},\"seed\":2}"));
+  EXPECT_THAT(j.out,
+              HasSubstr("{\"id\":1,\"scenario\":\"tiny.yaml\",\"overrides\":"
+                        "{\"crowd.size\":0,\"thresholds.corruption_percent\":30},\"seed\":2}"));
   EXPECT_THAT(j.out, HasSubstr("{\"id\":4,"));
   EXPECT_THAT(j.out, Not(HasSubstr("{\"id\":2,")));
 }
@@ -78,7 +81,8 @@ TEST(CliSweep, BadSpecsExitTwoWithFileLineAndKey) {
     EXPECT_EQ(r.exit_code, 2) << c.body;
     EXPECT_THAT(r.err, HasSubstr(c.expected)) << c.body;
   }
-  EXPECT_EQ(RunCli("sweep run " + dir + "spec.yaml --out " + dir + "x.sqlite --shard 3/3").exit_code, 2);
+  EXPECT_EQ(
+      RunCli("sweep run " + dir + "spec.yaml --out " + dir + "x.sqlite --shard 3/3").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "x.sqlite"));
 }
 
@@ -140,8 +144,8 @@ TEST(CliSweep, ReportPrintsATableAndWritesCsvAndPng) {
   const std::string dir = TestDir();
   const std::string spec = TinySpec(dir);
   ASSERT_EQ(RunCli("sweep run " + spec + " --out " + dir + "r.sqlite -q --jobs 2").exit_code, 0);
-  const auto r = RunCli("sweep report " + dir + "r.sqlite --csv " + dir + "r.csv --plot " + dir +
-                        "r.png");
+  const auto r =
+      RunCli("sweep report " + dir + "r.sqlite --csv " + dir + "r.csv --plot " + dir + "r.png");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("tiny.yaml  by crowd.size"));
   EXPECT_THAT(r.out, HasSubstr("tiny.yaml  by thresholds.corruption_percent"));

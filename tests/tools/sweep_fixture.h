@@ -3,12 +3,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace dsloc::testing_sweep {
 
@@ -45,12 +44,15 @@ inline std::string TinyScenario(const std::string& dir) {
 inline std::string TinySpec(const std::string& dir, const std::string& name = "spec.yaml",
                             int seeds = 2) {
   TinyScenario(dir);
-  return Write(dir + name, "scenarios: [tiny.yaml]\n"
-                           "grid:\n"
-                           "  thresholds.corruption_percent: [30, 50]\n"
-                           "  crowd.size: [0, 2]\n"
-                           "seeds: {from: 1, count: " + std::to_string(seeds) + "}\n"
-                           "metrics: [final_error_m, max_error_m, max_corruption_percent]\n");
+  return Write(dir + name,
+               "scenarios: [tiny.yaml]\n"
+               "grid:\n"
+               "  thresholds.corruption_percent: [30, 50]\n"
+               "  crowd.size: [0, 2]\n"
+               "seeds: {from: 1, count: " +
+                   std::to_string(seeds) +
+                   "}\n"
+                   "metrics: [final_error_m, max_error_m, max_corruption_percent]\n");
 }
 
 }  // namespace dsloc::testing_sweep
