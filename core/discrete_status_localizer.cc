@@ -71,7 +71,8 @@ double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, doub
     const double r = scan.ranges[j];
     if (std::isnan(r) || (std::isfinite(r) && r < scan.range_min)) continue;
     const double measured = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
-    const double expected = std::isfinite(ref[j]) ? std::min(ref[j], scan.range_max) : scan.range_max;
+    const double expected =
+        std::isfinite(ref[j]) ? std::min(ref[j], scan.range_max) : scan.range_max;
     ++usable;
     if (measured > expected * (1.0 + fraction)) ++longer;
   }
@@ -80,9 +81,12 @@ double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, doub
 
 const char* ToString(SensorUpdate u) {
   switch (u) {
-    case SensorUpdate::kRisfAsf: return "risf+asf";
-    case SensorUpdate::kRisf: return "risf";
-    case SensorUpdate::kSkip: return "skip";
+    case SensorUpdate::kRisfAsf:
+      return "risf+asf";
+    case SensorUpdate::kRisf:
+      return "risf";
+    case SensorUpdate::kSkip:
+      return "skip";
   }
   return "?";
 }
@@ -91,10 +95,14 @@ const char* ToString(Behaviour b) {
 }
 const char* ToString(PositionSource s) {
   switch (s) {
-    case PositionSource::kInitial: return "initial";
-    case PositionSource::kOdometry: return "odometry";
-    case PositionSource::kLocalizer: return "localizer";
-    case PositionSource::kUnknown: return "unknown";
+    case PositionSource::kInitial:
+      return "initial";
+    case PositionSource::kOdometry:
+      return "odometry";
+    case PositionSource::kLocalizer:
+      return "localizer";
+    case PositionSource::kUnknown:
+      return "unknown";
   }
   return "?";
 }
@@ -161,8 +169,10 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
   mean_score /= std::max<std::size_t>(1, scores.size());
   const bool augmented = params_.augmented_alpha_slow > 0.0 && params_.augmented_alpha_fast > 0.0;
   if (augmented) {
-    w_slow_ = w_slow_ == 0.0 ? mean_score : w_slow_ + params_.augmented_alpha_slow * (mean_score - w_slow_);
-    w_fast_ = w_fast_ == 0.0 ? mean_score : w_fast_ + params_.augmented_alpha_fast * (mean_score - w_fast_);
+    w_slow_ = w_slow_ == 0.0 ? mean_score
+                             : w_slow_ + params_.augmented_alpha_slow * (mean_score - w_slow_);
+    w_fast_ = w_fast_ == 0.0 ? mean_score
+                             : w_fast_ + params_.augmented_alpha_fast * (mean_score - w_fast_);
   }
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].weight = w.weights[i];
   filter_.SetSamples(samples);
@@ -190,10 +200,10 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
     const double k = net_.Has("P8") ? params_.unreliable_roughening : 1.0;
     SampleSet rough = filter_.samples();
     for (Sample& q : rough) {
-      q.pose = {q.pose.x + resample_rng_.Normal(0.0, k * params_.roughening_xy),
-                q.pose.y + resample_rng_.Normal(0.0, k * params_.roughening_xy),
-                NormalizeAngle(q.pose.theta +
-                               resample_rng_.Normal(0.0, k * params_.roughening_theta))};
+      q.pose = {
+          q.pose.x + resample_rng_.Normal(0.0, k * params_.roughening_xy),
+          q.pose.y + resample_rng_.Normal(0.0, k * params_.roughening_xy),
+          NormalizeAngle(q.pose.theta + resample_rng_.Normal(0.0, k * params_.roughening_theta))};
     }
     filter_.SetSamples(std::move(rough));
   }
@@ -241,7 +251,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   net_.Settle();
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
-  step.update = net_.Has("P9") ? SensorUpdate::kRisfAsf
+  step.update = net_.Has("P9")    ? SensorUpdate::kRisfAsf
                 : net_.Has("P10") ? SensorUpdate::kRisf
                                   : SensorUpdate::kSkip;
   if (!params_.status_switching) step.update = SensorUpdate::kRisf;

@@ -18,8 +18,8 @@
 
 namespace dsloc {
 
-enum class SensorUpdate { kRisfAsf, kRisf, kSkip };                      // P9, P10, P11
-enum class Behaviour { kPathTracking, kRandomMotion };                   // P12, P13
+enum class SensorUpdate { kRisfAsf, kRisf, kSkip };                       // P9, P10, P11
+enum class Behaviour { kPathTracking, kRandomMotion };                    // P12, P13
 enum class PositionSource { kInitial, kOdometry, kLocalizer, kUnknown };  // P14..P17
 
 struct LocalizerStep {
@@ -31,9 +31,9 @@ struct LocalizerStep {
   std::optional<Pose2> position;  // the robot position the net publishes (none when P17)
   Pose2 best;                     // the estimate: the highest-weight sample's neighbourhood mean
   int samples = 0;
-  bool respread = false;          // the lost detector spread the samples again
-  bool degenerate = false;        // every likelihood was unusable
-  double long_percent = 0.0;      // beams reading > 10 % longer than the best sample predicts
+  bool respread = false;      // the lost detector spread the samples again
+  bool degenerate = false;    // every likelihood was unusable
+  double long_percent = 0.0;  // beams reading > 10 % longer than the best sample predicts
 };
 
 // Percent of the usable beams that read more than `fraction` longer than the reference (no
@@ -80,7 +80,7 @@ class DiscreteStatusLocalizer {
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
   int lost_count_ = 0;
-  double w_slow_ = 0.0, w_fast_ = 0.0;  // Augmented MCL score averages
+  double w_slow_ = 0.0, w_fast_ = 0.0;        // Augmented MCL score averages
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
 };

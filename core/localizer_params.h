@@ -53,8 +53,8 @@ struct LocalizerParams {
   // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",
   // Gordon et al. 1993) so a robot standing still keeps sample diversity and its estimate keeps
   // improving instead of freezing on duplicated samples. 0 disables it.
-  double roughening_xy = 0.005;      // m
-  double roughening_theta = 0.002;   // rad
+  double roughening_xy = 0.005;        // m
+  double roughening_theta = 0.002;     // rad
   double unreliable_roughening = 1.0;  // factor on both while the estimate is unreliable (P8)
   // Spread of the initial samples around a given initial pose (P14).
   double initial_sd_xy = 0.15;     // m

@@ -53,7 +53,9 @@ struct Pose2 {
 // The motion from a to b expressed in a's frame: a.Inverse() * b.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.Inverse() * b; }
 
-inline double Distance(const Pose2& a, const Pose2& b) { return (a.Translation() - b.Translation()).Norm(); }
+inline double Distance(const Pose2& a, const Pose2& b) {
+  return (a.Translation() - b.Translation()).Norm();
+}
 inline double AngleDistance(double a, double b) { return std::abs(NormalizeAngle(a - b)); }
 
 }  // namespace dsloc

@@ -24,7 +24,8 @@ Eigen::MatrixXd Jacobian(const OmniGeometry& g) {
 std::vector<double> OmniInverse(const OmniGeometry& g, const Twist& t) {
   const Eigen::VectorXd rim = Jacobian(g) * Eigen::Vector3d(t.vx, t.vy, t.w);
   std::vector<double> out(g.angles.size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = rim(static_cast<Eigen::Index>(i)) / g.radii[i];
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = rim(static_cast<Eigen::Index>(i)) / g.radii[i];
   return out;
 }
 

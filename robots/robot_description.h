@@ -22,7 +22,7 @@ struct OdometryErrors {
   std::vector<double> wheel_scales;
   double placement_radius_scale = 1.0;
   // Slip: the ground distance of a wheel differs from its rolled distance d by N(0, k^2 |d|).
-  double slip_k = 0.0;  // sqrt(m)
+  double slip_k = 0.0;            // sqrt(m)
   int encoder_ticks_per_rev = 0;  // 0 = no quantization
 };
 
@@ -38,24 +38,24 @@ struct DriveGeometry {
 
 struct LaserMount {
   std::string name = "front";
-  Pose2 pose;                  // in base_link
-  double height = 0.3;         // m above the floor; sees fixtures taller than this
+  Pose2 pose;                           // in base_link
+  double height = 0.3;                  // m above the floor; sees fixtures taller than this
   double fov = 3.14159265358979323846;  // rad
   int beams = 181;
-  double range_min = 0.02;     // m
-  double range_max = 8.0;      // m
-  double noise_sd = 0.01;      // m, Gaussian range noise
-  double dropout = 0.0;        // probability that a beam reports no return
+  double range_min = 0.02;  // m
+  double range_max = 8.0;   // m
+  double noise_sd = 0.01;   // m, Gaussian range noise
+  double dropout = 0.0;     // probability that a beam reports no return
   double rate_hz = 10.0;
 };
 
 struct RobotDescription {
   std::string name;
   DriveType drive = DriveType::kDifferential;
-  double radius = 0.3;                // m, round footprint, used when polygon is empty
-  std::vector<Vec2> footprint;        // convex polygon in base_link (3..8 vertices), optional
-  double mass = 50.0;                 // kg
-  double height = 1.2;                // m
+  double radius = 0.3;          // m, round footprint, used when polygon is empty
+  std::vector<Vec2> footprint;  // convex polygon in base_link (3..8 vertices), optional
+  double mass = 50.0;           // kg
+  double height = 1.2;          // m
   VelocityLimits limits;
   DriveGeometry geometry;
   OdometryErrors odometry;

@@ -46,8 +46,8 @@ void ReadWheels(YamlMap m, RobotDescription& r) {
     const double offset = m.NumberOr("first_angle_deg", 0.0, Range::Between(-360, 360));
     r.geometry.wheel_angles.clear();
     for (std::int64_t i = 0; i < n; ++i) {
-      r.geometry.wheel_angles.push_back((offset + 360.0 * static_cast<double>(i) /
-                                                      static_cast<double>(n)) * kDeg);
+      r.geometry.wheel_angles.push_back(
+          (offset + 360.0 * static_cast<double>(i) / static_cast<double>(n)) * kDeg);
     }
   }
   m.Finish();

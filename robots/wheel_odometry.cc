@@ -42,8 +42,8 @@ std::vector<double> WheelOdometry::WheelRates(const Twist& command, bool actual)
     const WheelRates2 u = DiffInverse({radii[0], radii[1], b}, command);
     return {u.left, u.right};
   }
-  const double pr = robot_.geometry.placement_radius *
-                    (actual ? robot_.odometry.placement_radius_scale : 1.0);
+  const double pr =
+      robot_.geometry.placement_radius * (actual ? robot_.odometry.placement_radius_scale : 1.0);
   return OmniInverse({robot_.geometry.wheel_angles, radii, pr}, command);
 }
 
@@ -53,8 +53,8 @@ Twist WheelOdometry::BodyFromRim(const std::vector<double>& rim_rates, bool actu
     const double b = robot_.geometry.wheel_base * (actual ? robot_.odometry.wheel_base_scale : 1.0);
     return DiffForward({1.0, 1.0, b}, {rim_rates[0], rim_rates[1]});
   }
-  const double pr = robot_.geometry.placement_radius *
-                    (actual ? robot_.odometry.placement_radius_scale : 1.0);
+  const double pr =
+      robot_.geometry.placement_radius * (actual ? robot_.odometry.placement_radius_scale : 1.0);
   const std::vector<double> ones(rim_rates.size(), 1.0);
   return OmniForward({robot_.geometry.wheel_angles, ones, pr}, rim_rates);
 }

@@ -79,8 +79,9 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
   if (m.Has("converge_before")) e.converge_before = m.Number("converge_before", Range::Positive());
   for (YamlMap entry : m.MapList("measures")) {
     MeasureExpectation x;
-    x.measure = entry.Choice("measure", {"corruption_percent", "reliability_percent", "variance_m2"},
-                             "corruption_percent");
+    x.measure =
+        entry.Choice("measure", {"corruption_percent", "reliability_percent", "variance_m2"},
+                     "corruption_percent");
     if (entry.Has("max_above")) x.max_above = entry.Number("max_above");
     if (entry.Has("max_below")) x.max_below = entry.Number("max_below");
     if (entry.Has("min_above")) x.min_above = entry.Number("min_above");
@@ -141,8 +142,8 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
                    (matched.empty() ? "the start" : matched) + ", never seen";
         break;
       }
-      matched = FormatMarking(timeline[found].marking) + " at " + Fixed(timeline[found].time) +
-                " s";
+      matched =
+          FormatMarking(timeline[found].marking) + " at " + Fixed(timeline[found].time) + " s";
       if (x.stay) {
         for (std::size_t i = found; i < timeline.size(); ++i) {
           if (!Contains(timeline[i].marking, x.places)) {
@@ -225,10 +226,22 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     }
     ExpectationResult r{x.measure, true, ""};
     std::string want;
-    if (x.max_above) { r.pass = r.pass && hi > *x.max_above; want += " max > " + Fixed(*x.max_above); }
-    if (x.max_below) { r.pass = r.pass && hi < *x.max_below; want += " max < " + Fixed(*x.max_below); }
-    if (x.min_above) { r.pass = r.pass && lo > *x.min_above; want += " min > " + Fixed(*x.min_above); }
-    if (x.min_below) { r.pass = r.pass && lo < *x.min_below; want += " min < " + Fixed(*x.min_below); }
+    if (x.max_above) {
+      r.pass = r.pass && hi > *x.max_above;
+      want += " max > " + Fixed(*x.max_above);
+    }
+    if (x.max_below) {
+      r.pass = r.pass && hi < *x.max_below;
+      want += " max < " + Fixed(*x.max_below);
+    }
+    if (x.min_above) {
+      r.pass = r.pass && lo > *x.min_above;
+      want += " min > " + Fixed(*x.min_above);
+    }
+    if (x.min_below) {
+      r.pass = r.pass && lo < *x.min_below;
+      want += " min < " + Fixed(*x.min_below);
+    }
     r.name += want;
     r.detail = hi < lo ? "no update in the window" : "min " + Fixed(lo) + ", max " + Fixed(hi);
     if (hi < lo) r.pass = false;

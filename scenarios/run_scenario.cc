@@ -74,13 +74,15 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
       static_cast<int>(m.IntegerOr("update_every_scans", p.update_every_scans, 1, 100000));
   p.resample_ess_fraction =
       m.NumberOr("resample_ess_fraction", p.resample_ess_fraction, Range::Between(0.0, 1.0));
-  p.inconsistent_long_percent = m.NumberOr("inconsistent_long_percent",
-                                           p.inconsistent_long_percent, Range::Between(0, 100));
-  if (m.Has("risf_floor")) p.similarity.risf.floor = m.Number("risf_floor", Range::Positive());
-  else m.NumberOr("risf_floor", 0.0);
+  p.inconsistent_long_percent =
+      m.NumberOr("inconsistent_long_percent", p.inconsistent_long_percent, Range::Between(0, 100));
+  if (m.Has("risf_floor"))
+    p.similarity.risf.floor = m.Number("risf_floor", Range::Positive());
+  else
+    m.NumberOr("risf_floor", 0.0);
   p.initial_sd_xy = m.NumberOr("initial_sd_xy", p.initial_sd_xy, Range::Positive());
-  p.initial_sd_theta = m.NumberOr("initial_sd_deg", p.initial_sd_theta / kDeg, Range::Positive()) *
-                       kDeg;
+  p.initial_sd_theta =
+      m.NumberOr("initial_sd_deg", p.initial_sd_theta / kDeg, Range::Positive()) * kDeg;
   m.Finish();
 }
 

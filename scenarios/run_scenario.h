@@ -26,7 +26,7 @@ struct BehaviourSpec {
 
 struct RunScenario {
   SimScenario sim;
-  std::string name;         // file stem
+  std::string name;  // file stem
   bool initial_pose_known = false;
   double map_resolution = 0.05;
   bool feature_map = false;  // extract a line feature map from the map (enables P1/P9)

@@ -23,7 +23,8 @@ SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink) {
       hash.Add(e, people);
       ++out.scans;
       out.pedestrian_hits += e.scan.stats.pedestrian_hits;
-      if (sink) sink(TraceLine(e, lasers[static_cast<std::size_t>(e.laser)].name, sim.time(), people));
+      if (sink)
+        sink(TraceLine(e, lasers[static_cast<std::size_t>(e.laser)].name, sim.time(), people));
     }
     out.max_pedestrians = std::max(out.max_pedestrians, sim.crowd().ActiveCount());
   }

@@ -19,7 +19,7 @@ struct SimRunSummary {
   Pose2 final_odometry;
   double odometry_error = 0.0;  // m, final |true - odometry|
   int max_pedestrians = 0;
-  int pedestrian_hits = 0;      // beams that hit a person, over the run
+  int pedestrian_hits = 0;  // beams that hit a person, over the run
 };
 
 using TraceSink = std::function<void(const std::string& jsonl_line)>;

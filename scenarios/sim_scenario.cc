@@ -141,8 +141,8 @@ CrowdSpec ReadCrowd(YamlMap m) {
     s.person_strength = p.NumberOr("person_strength", s.person_strength, Range::NonNegative());
     s.person_range = p.NumberOr("person_range", s.person_range, Range::Positive());
     s.anisotropy = p.NumberOr("anisotropy", s.anisotropy, Range::Between(0, 1));
-    s.obstacle_strength = p.NumberOr("obstacle_strength", s.obstacle_strength,
-                                     Range::NonNegative());
+    s.obstacle_strength =
+        p.NumberOr("obstacle_strength", s.obstacle_strength, Range::NonNegative());
     s.obstacle_range = p.NumberOr("obstacle_range", s.obstacle_range, Range::Positive());
     s.group_strength = p.NumberOr("group_strength", s.group_strength, Range::NonNegative());
     p.Finish();

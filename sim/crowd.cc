@@ -42,8 +42,8 @@ Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering)
     if (time >= g->from && time < g->until) {
       gathering = true;
       const Vec2 target = g->target_robot ? robot : g->point;
-      const Vec2 slot = target + g->ring_radius * Vec2{std::cos(g->slot_angle),
-                                                       std::sin(g->slot_angle)};
+      const Vec2 slot =
+          target + g->ring_radius * Vec2{std::cos(g->slot_angle), std::sin(g->slot_angle)};
       const Vec2 v = towards(slot, 0.3);
       if ((slot - pos).Norm() < 0.15) {
         w.heading = std::atan2(target.y - pos.y, target.x - pos.x);
@@ -84,9 +84,9 @@ void Crowd::Update(PhysicsWorld& world, double time, Vec2 robot, bool recompute_
     if (w.body) {
       const bool at_end = !w.spec.loop && w.spec.despawn_at_end && !w.spec.route.empty() &&
                           w.next >= w.spec.route.size();
-      const bool left = w.leaving && w.spec.gather && w.spec.gather->leave_to &&
-                        (V(w.body->GetPosition()) - *w.spec.gather->leave_to).Norm() <
-                            spec_.waypoint_tolerance;
+      const bool left =
+          w.leaving && w.spec.gather && w.spec.gather->leave_to &&
+          (V(w.body->GetPosition()) - *w.spec.gather->leave_to).Norm() < spec_.waypoint_tolerance;
       if (time >= w.spec.despawn_time || at_end || left) {
         world.DestroyBody(w.body);
         w.body = nullptr;
@@ -131,8 +131,8 @@ std::vector<Vec2> Crowd::ComputeAccelerations(const PhysicsWorld& world, double 
     Vec2 acc = DrivingAcceleration(people[a].velocity, desired, p);
     // The robot repels walkers like a person (it is a Box2D body anyway, this keeps them polite).
     if (!gathering) {
-      acc = acc + PersonRepulsion(people[a].position, people[a].velocity, w.radius,
-                                  {robot, {}, 0.4}, p);
+      acc = acc +
+            PersonRepulsion(people[a].position, people[a].velocity, w.radius, {robot, {}, 0.4}, p);
     }
     constexpr double kSlack = 0.5;
     if ((people[a].position - w.cache_at).Norm() > kSlack) {

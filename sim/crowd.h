@@ -1,5 +1,6 @@
 // The pedestrians of a run: Box2D bodies driven by social forces along routes, in groups, spawned
-// and removed on schedule, gathering around a target. Source: Helbing & Molnar (1995), sim/crowd_spec.h.
+// and removed on schedule, gathering around a target. Source: Helbing & Molnar (1995),
+// sim/crowd_spec.h.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -40,7 +41,7 @@ class Crowd {
     double speed = 1.34;
     double radius = 0.3;
     b2Body* body = nullptr;
-    bool done = false;   // despawned; never comes back
+    bool done = false;     // despawned; never comes back
     std::size_t next = 0;  // index of the next waypoint
     bool leaving = false;
     bool standing = false;  // at its gather slot, facing the target

@@ -13,7 +13,8 @@
 namespace dsloc {
 
 // From `from` to `until` (s) the walker goes to a slot on a ring around the target and stands
-// there facing it; afterwards it walks to `leave_to` (if given) and disappears, or resumes its route.
+// there facing it; afterwards it walks to `leave_to` (if given) and disappears, or resumes its
+// route.
 struct GatherSpec {
   bool target_robot = true;  // the robot's true position; otherwise `point`
   Vec2 point;
@@ -43,8 +44,8 @@ struct CrowdSpec {
   double mean_speed = 1.34;  // m/s (Weidmann 1993, used by Helbing & Molnar)
   double speed_sd = 0.26;
   double min_radius = 0.25, max_radius = 0.35;
-  double mass = 70.0;      // kg
-  double height = 1.7;     // m (a laser at any usual height sees the legs/body)
+  double mass = 70.0;               // kg
+  double height = 1.7;              // m (a laser at any usual height sees the legs/body)
   double waypoint_tolerance = 0.4;  // m
   int force_hz = 50;  // social forces are re-evaluated at this rate (must divide the physics rate)
 };

@@ -14,9 +14,8 @@ SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Bo
   LaserScan& s = out.scan;
   const bool full_circle = mount_.fov >= 2.0 * 3.14159265358979323846 - 1e-9;
   s.angle_min = -mount_.fov / 2.0;
-  s.angle_increment = mount_.beams > 1 ? mount_.fov / (full_circle ? mount_.beams
-                                                                    : mount_.beams - 1)
-                                       : 0.0;
+  s.angle_increment =
+      mount_.beams > 1 ? mount_.fov / (full_circle ? mount_.beams : mount_.beams - 1) : 0.0;
   s.range_min = mount_.range_min;
   s.range_max = mount_.range_max;
   s.ranges.resize(static_cast<std::size_t>(mount_.beams));
@@ -26,8 +25,8 @@ SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Bo
   double sum = 0.0, min_r = kNoReturn;
   for (std::size_t i = 0; i < s.ranges.size(); ++i) {
     const double angle = laser.theta + s.BeamAngle(i);
-    const RayHit hit = world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height,
-                                     self);
+    const RayHit hit =
+        world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height, self);
     // Noise and dropout draws happen for every beam so the stream stays aligned across scenes.
     const double noise = rng_.Normal(0.0, 1.0) * mount_.noise_sd;
     const bool dropped = rng_.Uniform() < mount_.dropout;

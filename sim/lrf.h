@@ -13,11 +13,11 @@ namespace dsloc {
 
 struct ScanStats {
   int beams = 0;
-  int returns = 0;            // finite readings
-  int pedestrian_hits = 0;    // beams whose true hit is a pedestrian (ground truth, for tests)
+  int returns = 0;          // finite readings
+  int pedestrian_hits = 0;  // beams whose true hit is a pedestrian (ground truth, for tests)
   int robot_hits = 0;
-  double min_range = 0.0;     // of finite readings; +inf when none
-  double mean_range = 0.0;    // of finite readings; 0 when none
+  double min_range = 0.0;   // of finite readings; +inf when none
+  double mean_range = 0.0;  // of finite readings; 0 when none
 };
 
 struct SimulatedScan {

@@ -162,7 +162,8 @@ void PhysicsWorld::AddWall(const Wall& w) {
   const Vec2 u = (1.0 / length) * d;
   const double angle = std::atan2(d.y, d.x);
   const double half_t = w.thickness / 2.0;
-  // Solid pieces between doors; the wall's own ends reach half a thickness further so corners close.
+  // Solid pieces between doors; the wall's own ends reach half a thickness further so corners
+  // close.
   std::vector<Door> doors = w.doors;
   std::sort(doors.begin(), doors.end(), [](const Door& a, const Door& b) { return a.at < b.at; });
   double start = -half_t;
@@ -174,7 +175,8 @@ void PhysicsWorld::AddWall(const Wall& w) {
     const double a = door.at - door.width / 2.0, b = door.at + door.width / 2.0;
     piece(start, a);
     if (!door.open) {
-      AddStaticBox(w.from + door.at * u, door.width / 2.0, std::min(0.025, half_t), angle, w.height);
+      AddStaticBox(w.from + door.at * u, door.width / 2.0, std::min(0.025, half_t), angle,
+                   w.height);
     }
     start = b;
   }
@@ -299,9 +301,9 @@ std::vector<ObstaclePoint> PhysicsWorld::NearbyAmong(
     if (o.distance <= radius) out.push_back(o);
   }
   std::sort(out.begin(), out.end(), [](const ObstaclePoint& a, const ObstaclePoint& b) {
-    return a.distance < b.distance || (a.distance == b.distance &&
-                                       (a.point.x < b.point.x ||
-                                        (a.point.x == b.point.x && a.point.y < b.point.y)));
+    return a.distance < b.distance ||
+           (a.distance == b.distance &&
+            (a.point.x < b.point.x || (a.point.x == b.point.x && a.point.y < b.point.y)));
   });
   return out;
 }
@@ -315,8 +317,10 @@ Bounds PhysicsWorld::StaticBounds() const {
   for (const b2Fixture* f = ground_->GetFixtureList(); f; f = f->GetNext()) {
     for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
       const b2AABB& a = f->GetAABB(c);
-      b.min = {std::min(b.min.x, double{a.lowerBound.x}), std::min(b.min.y, double{a.lowerBound.y})};
-      b.max = {std::max(b.max.x, double{a.upperBound.x}), std::max(b.max.y, double{a.upperBound.y})};
+      b.min = {std::min(b.min.x, double{a.lowerBound.x}),
+               std::min(b.min.y, double{a.lowerBound.y})};
+      b.max = {std::max(b.max.x, double{a.upperBound.x}),
+               std::max(b.max.y, double{a.upperBound.y})};
     }
   }
   return b;

@@ -32,8 +32,8 @@ struct RayHit {
 };
 
 struct ObstaclePoint {
-  Vec2 point;      // nearest point on the obstacle's outline
-  double distance; // m from the query point (0 when inside)
+  Vec2 point;       // nearest point on the obstacle's outline
+  double distance;  // m from the query point (0 when inside)
 };
 
 // World bounds of all static geometry.
@@ -58,8 +58,7 @@ class PhysicsWorld {
   void Step(double dt);
 
   // The nearest fixture along the ray that a laser at height z sees, ignoring body `ignore`.
-  RayHit RayCast(Vec2 origin, double angle, double max_range, double z,
-                 const b2Body* ignore) const;
+  RayHit RayCast(Vec2 origin, double angle, double max_range, double z, const b2Body* ignore) const;
 
   // Nearest points on static geometry within `radius` of p (one per fixture, sorted by distance).
   std::vector<ObstaclePoint> NearbyStatic(Vec2 p, double radius) const;

@@ -10,16 +10,16 @@
 namespace dsloc {
 
 struct SocialForceParams {
-  double relaxation_time = 0.5;   // s (tau)
-  double person_strength = 4.0;   // m/s^2 (A / m) at contact
-  double person_range = 0.35;     // m (B)
-  double anisotropy = 0.35;       // lambda: weight of people behind
-  double obstacle_strength = 6.0; // m/s^2
-  double obstacle_range = 0.2;    // m
-  double group_strength = 1.0;    // m/s^2 per m beyond the group radius
+  double relaxation_time = 0.5;     // s (tau)
+  double person_strength = 4.0;     // m/s^2 (A / m) at contact
+  double person_range = 0.35;       // m (B)
+  double anisotropy = 0.35;         // lambda: weight of people behind
+  double obstacle_strength = 6.0;   // m/s^2
+  double obstacle_range = 0.2;      // m
+  double group_strength = 1.0;      // m/s^2 per m beyond the group radius
   double interaction_radius = 2.0;  // m; farther people are ignored (force < 2 % of contact)
   double obstacle_reach = 1.0;      // m; farther obstacles are ignored (force < 0.3 % of contact)
-  double max_speed_factor = 1.3;  // speed is capped at factor * desired speed
+  double max_speed_factor = 1.3;    // speed is capped at factor * desired speed
 };
 
 struct Neighbour {

@@ -50,9 +50,10 @@ std::string TraceLine(const ScanEvent& e, const std::string& laser_name, double 
   const ScanStats& s = e.scan.stats;
   return "{\"tick\":" + std::to_string(e.tick) + ",\"t\":" + Num(time, 3) + ",\"laser\":\"" +
          laser_name + "\",\"true\":" + PoseJson(e.true_pose) +
-         ",\"odom\":" + PoseJson(e.odometry_pose) + ",\"scan\":{\"beams\":" +
-         std::to_string(s.beams) + ",\"returns\":" + std::to_string(s.returns) +
-         ",\"min\":" + Num(s.min_range, 4) + ",\"mean\":" + Num(s.mean_range, 4) +
+         ",\"odom\":" + PoseJson(e.odometry_pose) +
+         ",\"scan\":{\"beams\":" + std::to_string(s.beams) +
+         ",\"returns\":" + std::to_string(s.returns) + ",\"min\":" + Num(s.min_range, 4) +
+         ",\"mean\":" + Num(s.mean_range, 4) +
          ",\"pedestrian_hits\":" + std::to_string(s.pedestrian_hits) +
          "},\"pedestrians\":" + std::to_string(pedestrians) + "}";
 }

@@ -57,7 +57,7 @@ struct WorldDescription {
   std::vector<Circle> circles;
   std::vector<Polygon> polygons;
   std::vector<CurvedWall> arcs;
-  std::string bitmap_yaml;       // a map_server map turned into chain shapes (optional)
+  std::string bitmap_yaml;  // a map_server map turned into chain shapes (optional)
   double bitmap_height = 2.5;
 };
 

@@ -68,8 +68,9 @@ void AddNetCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("--dot", o->dot, "Graphviz DOT (render with: dot -Tpng net.dot -o net.png)");
   sub->add_flag("--pnml", o->pnml, "PNML (ISO/IEC 15909-2 place/transition net)");
   sub->add_option("--net", o->net_file, "A net YAML file instead of the built-in localization net");
-  sub->add_option("--marking", o->marking,
-                  "Marked places, e.g. P2,P3,P5,P7,P10,P12,P16 (default: the net's initial marking)");
+  sub->add_option(
+      "--marking", o->marking,
+      "Marked places, e.g. P2,P3,P5,P7,P10,P12,P16 (default: the net's initial marking)");
   sub->add_option("-o,--output", o->output, "Output file (default: standard output)");
   sub->callback([o, &exit_code] {
     try {

@@ -99,15 +99,16 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
       max_corruption = std::max(max_corruption, rec.step.status.corruption_percent);
     }
   }
-  const auto& last = r.records.empty() ? std::optional<double>() : r.records.back().update.position_error;
+  const auto& last =
+      r.records.empty() ? std::optional<double>() : r.records.back().update.position_error;
   if (print) {
     std::cout << "== " << s.name << "  (" << path << ", seed " << seed << ")\n";
     for (const auto& t : timeline) {
       std::cout << "  " << std::string(8 - std::min<std::size_t>(8, Fixed(t.time).size()), ' ')
                 << Fixed(t.time) << " s  " << FormatMarking(t.marking) << "\n";
     }
-    std::cout << "  final error " << (last ? Fixed(*last, 3) + " m" : "unknown")
-              << ", max error " << Fixed(r.max_error, 3) << " m, first P16 "
+    std::cout << "  final error " << (last ? Fixed(*last, 3) + " m" : "unknown") << ", max error "
+              << Fixed(r.max_error, 3) << " m, first P16 "
               << (r.first_p16 ? Fixed(*r.first_p16) + " s" : "never") << ", max corruption "
               << Fixed(max_corruption, 1) << " %\n";
     std::cout << "  simulated " << Fixed(r.sim_seconds, 1) << " s in " << Fixed(wall, 2) << " s ("
@@ -170,8 +171,9 @@ int RunCommand(const RunCliOptions& o) {
 void AddRunCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunCliOptions>();
   CLI::App* sub = app.add_subcommand(
-      "run", "Run closed-loop scenarios (default: the paper suite in scenarios/paper) and check "
-             "their expectations; exit 1 when one fails");
+      "run",
+      "Run closed-loop scenarios (default: the paper suite in scenarios/paper) and check "
+      "their expectations; exit 1 when one fails");
   sub->add_option("scenario", o->scenarios, "Scenario YAML files");
   sub->add_option("--seed", o->seed, "Override the scenario's seed");
   sub->add_option("--trace", o->trace, "Write a JSONL trace, one line per localizer update");

@@ -73,8 +73,7 @@ int RunSimCommand(const SimOptions& o) {
               << "  (drift " << Fixed(r.odometry_error, 3) << " m)\n"
               << "pedestrians   up to " << r.max_pedestrians << ", " << r.pedestrian_hits
               << " beams hit people\n"
-              << "wall time     " << Fixed(wall, 3) << " s (" << Fixed(rtf, 0)
-              << "x real time)\n"
+              << "wall time     " << Fixed(wall, 3) << " s (" << Fixed(rtf, 0) << "x real time)\n"
               << "trace hash    " << HexDigest(r.trace_hash) << "\n";
     if (!o.trace.empty()) std::cout << "trace         " << o.trace << "\n";
   }

@@ -34,7 +34,8 @@ std::string FormatNumber(double v) {
 std::string Range::Describe() const {
   const double big = std::numeric_limits<double>::max();
   if (lo == -big && hi == big) return "a finite number";
-  if (hi == big) return std::string("a finite number ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
+  if (hi == big)
+    return std::string("a finite number ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
   return "a number in " + std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
          FormatNumber(hi) + "]";
 }
@@ -263,8 +264,8 @@ void YamlMap::Finish() const {
     if (used_.count(k) == 0) {
       std::string known;
       for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
-      throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) + ": unknown key (known keys: " +
-                       known + ")");
+      throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) +
+                       ": unknown key (known keys: " + known + ")");
     }
   }
 }

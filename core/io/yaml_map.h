@@ -2,13 +2,13 @@
 // Source: dsloc input rules; errors read "file:line:col: key.path: expected ..., got ...".
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <limits>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/io/input_error.h"
 #include "core/pose2.h"

@@ -10,9 +10,9 @@
 namespace dsloc {
 
 struct PlannerParams {
-  double robot_radius = 0.4;   // m; cells closer than this to an obstacle are not traversable
-  double clearance = 0.4;      // m beyond the radius over which an extra cost decays to zero
-  double clearance_cost = 3.0; // extra cost factor right at the inflated border
+  double robot_radius = 0.4;    // m; cells closer than this to an obstacle are not traversable
+  double clearance = 0.4;       // m beyond the radius over which an extra cost decays to zero
+  double clearance_cost = 3.0;  // extra cost factor right at the inflated border
 };
 
 class GridPlanner {

@@ -43,7 +43,8 @@ FollowCommand FollowPath(const std::vector<Vec2>& path, const Pose2& pose,
   const Vec2 goal = path.back();
   const double to_goal = (goal - pose.Translation()).Norm();
   if (to_goal < p.goal_tolerance) return {{}, true};
-  const Vec2 target = path.size() == 1 ? goal : LookaheadPoint(path, pose.Translation(), p.lookahead);
+  const Vec2 target =
+      path.size() == 1 ? goal : LookaheadPoint(path, pose.Translation(), p.lookahead);
   const Vec2 local = pose.Inverse() * target;  // in the robot frame
   const double dist = std::max(local.Norm(), 1e-6);
   const double alpha = std::atan2(local.y, local.x);

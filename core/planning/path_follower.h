@@ -26,7 +26,6 @@ struct FollowCommand {
 };
 
 // One control step towards the lookahead point of `path` (map frame) from `pose`.
-FollowCommand FollowPath(const std::vector<Vec2>& path, const Pose2& pose,
-                         const FollowerParams& p);
+FollowCommand FollowPath(const std::vector<Vec2>& path, const Pose2& pose, const FollowerParams& p);
 
 }  // namespace dsloc

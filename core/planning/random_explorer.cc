@@ -2,17 +2,17 @@
 // Source: wander behaviour; Lee & Chung (2006) P13.
 #include "core/planning/random_explorer.h"
 
-#include "core/planning/free_space.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "core/planning/free_space.h"
 
 namespace dsloc {
 
 double RandomExplorer::OpenBearing(const LaserScan& scan, const Pose2& laser) const {
   // The beam whose +-10 degree neighbourhood has the largest minimum range.
-  const int half = std::max(1, static_cast<int>(std::round(0.17 / std::max(scan.angle_increment,
-                                                                            1e-3))));
+  const int half =
+      std::max(1, static_cast<int>(std::round(0.17 / std::max(scan.angle_increment, 1e-3))));
   double best = -1.0, bearing = 0.0;
   const int n = static_cast<int>(scan.ranges.size());
   for (int i = 0; i < n; ++i) {

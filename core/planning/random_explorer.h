@@ -12,12 +12,12 @@
 namespace dsloc {
 
 struct ExplorerParams {
-  double speed = 0.4;           // m/s
-  double turn_speed = 0.8;      // rad/s
-  double robot_radius = 0.4;    // m
-  double stop_distance = 0.6;   // m of free space wanted ahead of the robot's front
-  double mean_leg_time = 8.0;   // s; straight legs last U(0.5, 1.5) * this
-  double max_random_turn = 1.6; // rad
+  double speed = 0.4;            // m/s
+  double turn_speed = 0.8;       // rad/s
+  double robot_radius = 0.4;     // m
+  double stop_distance = 0.6;    // m of free space wanted ahead of the robot's front
+  double mean_leg_time = 8.0;    // s; straight legs last U(0.5, 1.5) * this
+  double max_random_turn = 1.6;  // rad
 };
 
 class RandomExplorer {

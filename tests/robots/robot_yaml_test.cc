@@ -3,10 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/support/input_files.h"
-
 #include <cstdio>
 #include <fstream>
+
+#include "tests/support/input_files.h"
 
 namespace dsloc {
 namespace {
@@ -39,8 +39,8 @@ TEST(RobotYaml, ShippedRobotsLoad) {
 }
 
 TEST(RobotYaml, HalfDegreeResolutionGives361Beams) {
-  const auto path = Write("half.yaml", std::string(kMinimal) +
-                                           "lasers: [{pose: [0, 0, 0], resolution_deg: 0.5}]\n");
+  const auto path = Write(
+      "half.yaml", std::string(kMinimal) + "lasers: [{pose: [0, 0, 0], resolution_deg: 0.5}]\n");
   EXPECT_EQ(LoadRobot(path).lasers[0].beams, 361);
 }
 
@@ -52,8 +52,8 @@ TEST(RobotYaml, RejectsUnknownKeyWithLine) {
 TEST(RobotYaml, RejectsNegativeMassAndWrongTypes) {
   EXPECT_THAT(ErrorLoading(Write("neg.yaml", "name: r\nmass: -3\n")),
               HasSubstr("mass: expected a finite number > 0, got '-3'"));
-  const auto bad_laser = Write("laser.yaml", std::string(kMinimal) +
-                                                 "lasers: [{pose: [0, 0, 0], range_max: .nan}]\n");
+  const auto bad_laser =
+      Write("laser.yaml", std::string(kMinimal) + "lasers: [{pose: [0, 0, 0], range_max: .nan}]\n");
   EXPECT_THAT(ErrorLoading(bad_laser), HasSubstr("lasers[0].range_max: expected"));
   const auto bad_drive = Write("drive.yaml", std::string(kMinimal) + "drive: hover\n");
   EXPECT_THAT(ErrorLoading(bad_drive), HasSubstr("drive: expected one of {differential, omni}"));

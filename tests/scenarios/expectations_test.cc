@@ -11,9 +11,13 @@ using ::testing::HasSubstr;
 const std::vector<std::string> kPlaces = {"P1",  "P2",  "P3",  "P4",  "P5",  "P6",
                                           "P7",  "P8",  "P9",  "P10", "P11", "P12",
                                           "P13", "P14", "P15", "P16", "P17"};
-const std::vector<std::vector<std::string>> kCategories = {
-    {"P1", "P2"}, {"P3", "P4"}, {"P5", "P6"}, {"P7", "P8"}, {"P9", "P10", "P11"},
-    {"P12", "P13"}, {"P14", "P15", "P16", "P17"}};
+const std::vector<std::vector<std::string>> kCategories = {{"P1", "P2"},
+                                                           {"P3", "P4"},
+                                                           {"P5", "P6"},
+                                                           {"P7", "P8"},
+                                                           {"P9", "P10", "P11"},
+                                                           {"P12", "P13"},
+                                                           {"P14", "P15", "P16", "P17"}};
 
 Expectations Read(const std::string& text) {
   return ReadExpectations(YamlMap(YAML::Load(text), "s.yaml", "expect"), kPlaces, kCategories);
@@ -52,7 +56,8 @@ TEST(Expectations, RejectsUnknownPlacesAndImpossibleMarkings) {
 
 TEST(Expectations, SequenceMatchesInOrderOverTheDeduplicatedTimeline) {
   const Expectations e = Read(
-      "markings:\n  - {places: [P6, P8]}\n  - {places: [P6, P7]}\n  - {places: [P5, P16], stay: true}\n");
+      "markings:\n  - {places: [P6, P8]}\n  - {places: [P6, P7]}\n  - {places: [P5, P16], stay: "
+      "true}\n");
   const std::vector<UpdateRecord> ok = {At(0, {"P6", "P8"}), At(1, {"P6", "P8"}),
                                         At(2, {"P6", "P7"}), At(3, {"P5", "P16"}),
                                         At(4, {"P5", "P16"})};

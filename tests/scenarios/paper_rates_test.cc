@@ -88,9 +88,10 @@ TEST(PaperRates, AsfHelpsInThePolygonalOffice) {
       position[asf] += p / k / 20.0;
     }
   }
-  std::printf("polygonal_office, mean over 20 seeds after 2 s: RISF %.3f deg / %.3f m, "
-              "RISF+ASF %.3f deg / %.3f m\n",
-              heading[0] * 57.29578, position[0], heading[1] * 57.29578, position[1]);
+  std::printf(
+      "polygonal_office, mean over 20 seeds after 2 s: RISF %.3f deg / %.3f m, "
+      "RISF+ASF %.3f deg / %.3f m\n",
+      heading[0] * 57.29578, position[0], heading[1] * 57.29578, position[1]);
   EXPECT_LT(heading[1], 0.5 * heading[0]);
   EXPECT_LT(position[1], position[0]);
 }

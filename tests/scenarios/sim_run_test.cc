@@ -36,7 +36,8 @@ TEST(SimRun, DifferentSeedsDiffer) {
 // say why in the commit. (Changed when Jinny's laser moved to the LMS200's 8 m mode.)
 TEST(SimRun, GoldenTraceHash) {
   const SimRunSummary r = RunSim(HallWalk(10.0));
-  EXPECT_EQ(HexDigest(r.trace_hash), "efce25f9b89d847d") << "trace hash is " << HexDigest(r.trace_hash);
+  EXPECT_EQ(HexDigest(r.trace_hash), "efce25f9b89d847d")
+      << "trace hash is " << HexDigest(r.trace_hash);
 }
 
 TEST(SimRun, PeopleAreSeenAndOdometryDrifts) {

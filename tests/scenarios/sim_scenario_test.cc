@@ -3,9 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/support/input_files.h"
-
 #include <fstream>
+
+#include "tests/support/input_files.h"
 
 namespace dsloc {
 namespace {
@@ -17,8 +17,9 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 std::string Header() {
-  return std::string("world: ") + DSLOC_SOURCE_DIR + "/sim/worlds/exhibition_hall.yaml\nrobot: " +
-         DSLOC_SOURCE_DIR + "/robots/jinny.yaml\nstart: [5, 5, 90]\n";
+  return std::string("world: ") + DSLOC_SOURCE_DIR +
+         "/sim/worlds/exhibition_hall.yaml\nrobot: " + DSLOC_SOURCE_DIR +
+         "/robots/jinny.yaml\nstart: [5, 5, 90]\n";
 }
 
 std::string ErrorLoading(const std::string& path) {
@@ -46,8 +47,9 @@ TEST(SimScenario, RejectsUnknownKeysAndBadValuesWithTheirPath) {
               HasSubstr("motion.segments[0].vz: unknown key"));
   EXPECT_THAT(ErrorLoading(Write("s5.yaml", Header() + "seed: -4\n")),
               HasSubstr("seed: expected an unsigned 64-bit integer seed"));
-  EXPECT_THAT(ErrorLoading(Write("s6.yaml", "world: nowhere.yaml\nrobot: x.yaml\nstart: [0,0,0]\n")),
-              HasSubstr("nowhere.yaml: cannot open file"));
+  EXPECT_THAT(
+      ErrorLoading(Write("s6.yaml", "world: nowhere.yaml\nrobot: x.yaml\nstart: [0,0,0]\n")),
+      HasSubstr("nowhere.yaml: cannot open file"));
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ TEST(Crowd, WalkersKeepApartWhenCrossing) {
     const auto st = s.crowd.States();
     for (std::size_t i = 0; i < st.size(); ++i) {
       for (std::size_t j = i + 1; j < st.size(); ++j) {
-        min_gap = std::min(min_gap, (st[i].position - st[j].position).Norm() - st[i].radius -
-                                        st[j].radius);
+        min_gap = std::min(min_gap,
+                           (st[i].position - st[j].position).Norm() - st[i].radius - st[j].radius);
       }
     }
   }

@@ -1,11 +1,10 @@
-#include "sim/simulation.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "robots/robot_yaml.h"
+#include "sim/simulation.h"
 #include "tests/sim/test_worlds.h"
 #include "tests/support/pose_matchers.h"
 
@@ -77,8 +76,8 @@ TEST(RobotBody, LasersFireOnTheirPhases) {
     for (const ScanEvent& e : sim.Step()) fired.emplace_back(e.tick, e.laser);
   }
   // Two 10 Hz lasers at 100 Hz: front on ticks 10, 20, ...; rear on 5, 15, ...
-  const std::vector<std::pair<std::int64_t, int>> expected = {
-      {5, 1}, {10, 0}, {15, 1}, {20, 0}, {25, 1}, {30, 0}, {35, 1}, {40, 0}};
+  const std::vector<std::pair<std::int64_t, int>> expected = {{5, 1},  {10, 0}, {15, 1}, {20, 0},
+                                                              {25, 1}, {30, 0}, {35, 1}, {40, 0}};
   EXPECT_EQ(fired, expected);
 }
 

@@ -3,12 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/support/input_files.h"
-
 #include <fstream>
 
 #include "core/io/map_server.h"
 #include "sim/physics_world.h"
+#include "tests/support/input_files.h"
 
 namespace dsloc {
 namespace {
@@ -47,11 +46,12 @@ TEST(WorldYaml, OfficeIsPolygonal) {
 TEST(WorldYaml, RejectsUnknownKeysBadValuesAndDoorsOffTheWall) {
   EXPECT_THAT(ErrorLoading(Write("w1.yaml", "name: x\nwals: []\n")),
               HasSubstr("w1.yaml:2:1: wals: unknown key"));
-  EXPECT_THAT(
-      ErrorLoading(Write("w2.yaml", "name: x\nwalls: [{from: [0, 0], to: [1, 0], thickness: -1}]\n")),
-      HasSubstr("walls[0].thickness: expected a finite number > 0"));
-  EXPECT_THAT(ErrorLoading(Write("w3.yaml", "name: x\nwalls: [{from: [0, 0], to: [2, 0], "
-                                            "doors: [{at: 1.9, width: 0.9}]}]\n")),
+  EXPECT_THAT(ErrorLoading(Write("w2.yaml",
+                                 "name: x\nwalls: [{from: [0, 0], to: [1, 0], thickness: -1}]\n")),
+              HasSubstr("walls[0].thickness: expected a finite number > 0"));
+  EXPECT_THAT(ErrorLoading(Write("w3.yaml",
+                                 "name: x\nwalls: [{from: [0, 0], to: [2, 0], "
+                                 "doors: [{at: 1.9, width: 0.9}]}]\n")),
               HasSubstr("walls[0].doors[0].at: expected a number in [0.45, 1.55]"));
   EXPECT_THAT(ErrorLoading(Write("w4.yaml", "name: x\ncircles: [{center: [0, 0], radius: 1}]\n")),
               HasSubstr("a world needs walls"));
@@ -77,8 +77,9 @@ TEST(WorldYaml, BitmapWorldResolvesItsMapBesideTheFile) {
 TEST(WorldYaml, MalformedBitmapMapIsRejected) {
   const std::string dir = testing::TempDir();
   Write("broken.pgm", "P5\n10 10\n255\nshort");
-  Write("broken.yaml", "image: broken.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                       "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  Write("broken.yaml",
+        "image: broken.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"
+        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   std::string err = "no error";
   try {
     LoadMapServerMap(dir + "broken.yaml");

@@ -1,9 +1,9 @@
+#include "tests/tools/cli_run.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
-
-#include "tests/tools/cli_run.h"
 
 namespace dsloc {
 namespace {
@@ -13,8 +13,9 @@ using testing_cli::RunCli;
 
 std::string Scenario(const std::string& name, const std::string& body) {
   const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << "world: " << DSLOC_SOURCE_DIR << "/sim/worlds/office.yaml\nrobot: "
-                      << DSLOC_SOURCE_DIR << "/robots/psr2.yaml\nstart: [3.0, 2.5, 0]\n"
+  std::ofstream(path) << "world: " << DSLOC_SOURCE_DIR
+                      << "/sim/worlds/office.yaml\nrobot: " << DSLOC_SOURCE_DIR
+                      << "/robots/psr2.yaml\nstart: [3.0, 2.5, 0]\n"
                       << "duration: 3\nlocalization: {initial_pose: known}\n"
                       << body;
   return path;
@@ -26,7 +27,8 @@ TEST(CliRun, PassingAndFailingExpectationsGiveExitZeroAndOne) {
   EXPECT_THAT(ok.out, HasSubstr("PASS marking sequence"));
   EXPECT_THAT(ok.out, HasSubstr("[P2,P3,P5,P7,P10,P12,P16]"));
   // P13 (random motion) never happens with a known pose in a static office.
-  const auto bad = RunCli("run " + Scenario("bad.yaml", "expect:\n  markings: [{places: [P13]}]\n"));
+  const auto bad =
+      RunCli("run " + Scenario("bad.yaml", "expect:\n  markings: [{places: [P13]}]\n"));
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_THAT(bad.out, HasSubstr("FAIL marking sequence: expected [P13]"));
 }

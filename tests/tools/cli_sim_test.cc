@@ -58,8 +58,9 @@ TEST(CliSim, HelpExitsZero) {
 
 TEST(CliSim, BadInputExitsTwoWithFileAndKey) {
   const std::string bad = ::testing::TempDir() + "bad_scenario.yaml";
-  std::ofstream(bad) << "world: " << DSLOC_SOURCE_DIR << "/sim/worlds/office.yaml\nrobot: "
-                     << DSLOC_SOURCE_DIR << "/robots/psr1.yaml\nstart: [2, 6, 0]\nspeed: 3\n";
+  std::ofstream(bad) << "world: " << DSLOC_SOURCE_DIR
+                     << "/sim/worlds/office.yaml\nrobot: " << DSLOC_SOURCE_DIR
+                     << "/robots/psr1.yaml\nstart: [2, 6, 0]\nspeed: 3\n";
   const auto r = RunCli("sim " + bad);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad_scenario.yaml:4:1: speed: unknown key"));

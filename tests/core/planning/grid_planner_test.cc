@@ -52,8 +52,8 @@ TEST(GridPlanner, UnreachableAndBlockedGoalsGiveNoPath) {
   }
   const GridPlanner planner(g, {0.3, 0.3, 3.0});
   EXPECT_TRUE(planner.Plan({2.0, 1.0}, {8.0, 1.0}).empty());
-  EXPECT_TRUE(planner.Plan({2.0, 1.0}, {5.0, 1.0}).empty());    // goal inside the wall
-  EXPECT_TRUE(planner.Plan({2.0, 1.0}, {50.0, 1.0}).empty());   // outside the map
+  EXPECT_TRUE(planner.Plan({2.0, 1.0}, {5.0, 1.0}).empty());   // goal inside the wall
+  EXPECT_TRUE(planner.Plan({2.0, 1.0}, {50.0, 1.0}).empty());  // outside the map
 }
 
 TEST(GridPlanner, UnknownCellsAreObstacles) {
