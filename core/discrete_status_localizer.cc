@@ -18,7 +18,7 @@ namespace {
 LaserScan EvenlySpreadBeams(const LaserScan& scan, int beams) {
   const int n = static_cast<int>(scan.ranges.size());
   if (beams <= 0 || beams >= n) return scan;
-  const int step = (n - 1) / std::max(1, beams - 1);
+  const int step = (n - 1 + beams - 2) / std::max(1, beams - 1);  // rounded up: <= beams kept
   LaserScan out = scan;
   out.angle_increment = scan.angle_increment * step;
   out.ranges.clear();

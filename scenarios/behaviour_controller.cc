@@ -3,6 +3,7 @@
 #include "scenarios/behaviour_controller.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/planning/free_space.h"
 
@@ -19,6 +20,9 @@ BehaviourController::BehaviourController(const OccupancyGrid& map, const RobotDe
   follower_.max_speed = std::min(spec.speed, robot.limits.max_linear);
   follower_.max_turn = robot.limits.max_angular;
   follower_.holonomic = robot.drive == DriveType::kOmni;
+  // A short lookahead keeps the robot on the planned line through doors instead of cutting
+  // their corners.
+  follower_.lookahead = 0.4;
 }
 
 std::optional<Vec2> BehaviourController::goal() const {
@@ -51,11 +55,17 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
     }
     return {};
   }
-  // People in the way: slow down and stop before touching them.
+  // People in the way: slow down and stop before touching them, looking along the direction of
+  // travel (sideways for a holonomic robot that strafes).
   Twist t = c.twist;
-  const double free = FreeDistanceAhead(scan, laser, robot_radius_);
-  const double scale = std::clamp((free - 0.2) / 0.8, 0.0, 1.0);
+  const double direction = std::atan2(t.vy, t.vx);
+  const Pose2 laser_along_travel = Pose2{0.0, 0.0, -direction} * laser;
+  // The corridor is exactly the robot's width (no margin), so a door the planner fits the robot
+  // through does not read as blocked; the planner keeps the clearance from walls.
+  const double free = FreeDistanceAhead(scan, laser_along_travel, robot_radius_, 0.0);
+  const double scale = std::clamp((free - 0.05) / 0.6, 0.0, 1.0);
   t.vx *= scale;
+  t.vy *= scale;
   return t;
 }
 

@@ -22,6 +22,8 @@ class BehaviourController {
   // The command after a localizer update at time `now`.
   Twist Command(const LocalizerStep& step, const LaserScan& scan, const Pose2& laser, double now);
   const std::vector<Vec2>& path() const { return path_; }
+  // A goal the robot can stand at (inside the map, clear of obstacles by its radius).
+  bool Reachable(Vec2 goal) const { return planner_.Traversable(goal); }
   std::optional<Vec2> goal() const;
 
  private:

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/io/input_error.h"
 #include "core/io/petri_net_yaml.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
@@ -79,6 +80,15 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
       map, features, std::move(net.net), std::move(net.initial), params, config.seed,
       scenario.initial_pose_known ? std::optional<Pose2>(config.start) : std::nullopt);
   BehaviourController behaviour(map, config.robot, scenario.behaviour, config.seed);
+  for (std::size_t i = 0; i < scenario.behaviour.goals.size(); ++i) {
+    const Vec2 g = scenario.behaviour.goals[i];
+    if (!behaviour.Reachable(g)) {
+      throw InputError(scenario.sim.file + ": behaviour.goals[" + std::to_string(i) + "]: (" +
+                       JsonNumber(g.x, 2) + ", " + JsonNumber(g.y, 2) +
+                       ") is outside the map, inside an obstacle or closer to one than the "
+                       "robot's radius");
+    }
+  }
   const Pose2 laser = config.robot.lasers.front().pose;
 
   RunResult result;

@@ -79,6 +79,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
   if (m.Has("converge_before")) e.converge_before = m.Number("converge_before", Range::Positive());
   for (YamlMap entry : m.MapList("measures")) {
     MeasureExpectation x;
+    if (!entry.Has("measure")) entry.String("measure");  // required: the error names the key
     x.measure =
         entry.Choice("measure", {"corruption_percent", "reliability_percent", "variance_m2"},
                      "corruption_percent");

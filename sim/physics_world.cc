@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgproc.hpp>
 
 namespace dsloc {
 namespace {
@@ -184,37 +183,49 @@ void PhysicsWorld::AddWall(const Wall& w) {
 }
 
 void PhysicsWorld::AddBitmap(const OccupancyGrid& grid, double height) {
-  cv::Mat occupied(grid.height(), grid.width(), CV_8UC1, cv::Scalar(0));
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      if (grid.At({x, y}) == Cell::kOccupied) occupied.at<unsigned char>(y, x) = 255;
-    }
-  }
-  // Outer and hole borders of every occupied blob become closed chains along cell edges.
-  cv::Mat padded;
-  cv::copyMakeBorder(occupied, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat up;
-  cv::resize(padded, up, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(up, contours, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE);
+  // Every border between an occupied and a non-occupied cell becomes a two-sided edge, with
+  // collinear neighbours merged: the walls sit exactly on the cells' edges.
+  const auto occupied = [&](int x, int y) {
+    return grid.Contains({x, y}) && grid.At({x, y}) == Cell::kOccupied;
+  };
   const double r = grid.resolution();
-  for (const auto& c : contours) {
-    std::vector<b2Vec2> v;
-    for (const cv::Point& p : c) {
-      // Upsampled pixel p covers cell ((p-2)/2); its outer corner lies half a pixel outward:
-      // using pixel coordinates (p + 0.5) / 2 - 1 puts the chain on the cells' edges.
-      const Vec2 local{((p.x + 0.5) / 2.0 - 1.0) * r, ((p.y + 0.5) / 2.0 - 1.0) * r};
-      const b2Vec2 q = B2(grid.LocalToWorld(local));
-      if (v.empty() || b2DistanceSquared(v.back(), q) > 1e-8f) v.push_back(q);
-    }
-    while (v.size() > 1 && b2DistanceSquared(v.front(), v.back()) <= 1e-8f) v.pop_back();
-    if (v.size() < 3) continue;
-    b2ChainShape chain;
-    chain.CreateLoop(v.data(), static_cast<int32>(v.size()));
+  const auto add_edge = [&](Vec2 a, Vec2 b) {
+    b2EdgeShape edge;
+    edge.SetTwoSided(B2(grid.LocalToWorld(r * a)), B2(grid.LocalToWorld(r * b)));
     b2FixtureDef fd;
-    fd.shape = &chain;
+    fd.shape = &edge;
     fd.userData = Tag({BodyKind::kStatic, -1, height});
     ground_->CreateFixture(&fd);
+  };
+  for (int y = 0; y <= grid.height(); ++y) {  // horizontal borders below row y
+    for (int x = 0; x < grid.width();) {
+      if (occupied(x, y - 1) == occupied(x, y)) {
+        ++x;
+        continue;
+      }
+      const int start = x;
+      while (x < grid.width() && occupied(x, y - 1) != occupied(x, y) &&
+             occupied(x, y) == occupied(start, y)) {
+        ++x;
+      }
+      add_edge({static_cast<double>(start), static_cast<double>(y)},
+               {static_cast<double>(x), static_cast<double>(y)});
+    }
+  }
+  for (int x = 0; x <= grid.width(); ++x) {  // vertical borders left of column x
+    for (int y = 0; y < grid.height();) {
+      if (occupied(x - 1, y) == occupied(x, y)) {
+        ++y;
+        continue;
+      }
+      const int start = y;
+      while (y < grid.height() && occupied(x - 1, y) != occupied(x, y) &&
+             occupied(x, y) == occupied(x, start)) {
+        ++y;
+      }
+      add_edge({static_cast<double>(x), static_cast<double>(start)},
+               {static_cast<double>(x), static_cast<double>(y)});
+    }
   }
 }
 

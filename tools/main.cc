@@ -41,6 +41,10 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "dsloc: error: " << e.what() << "\n";
     return dsloc::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    // Anything else (a malformed net, a file system or YAML library error): still no crash.
+    std::cerr << "dsloc: error: " << e.what() << "\n";
+    return dsloc::cli::kExitBadInput;
   }
   return exit_code;
 }

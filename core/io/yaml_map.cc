@@ -259,8 +259,16 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
 }
 
 void YamlMap::Finish() const {
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw InputError(file_ + ":" + Mark(kv.first) + (path_.empty() ? "top level" : path_) +
+                       ": expected a plain key, got " + Show(kv.first));
+    }
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) {
+      throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) + ": duplicate key");
+    }
     if (used_.count(k) == 0) {
       std::string known;
       for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;

@@ -31,20 +31,29 @@ double RandomExplorer::OpenBearing(const LaserScan& scan, const Pose2& laser) co
   return NormalizeAngle(bearing);
 }
 
+namespace {
+constexpr double kMinTurn = 0.3;  // rad: the smallest turn away from an obstacle
+}  // namespace
+
 Twist RandomExplorer::Command(const LaserScan& scan, const Pose2& laser, double now) {
   const double free = FreeDistanceAhead(scan, laser, p_.robot_radius);
   if (mode_until_ < 0.0) mode_until_ = now + p_.mean_leg_time * rng_.Uniform(0.5, 1.5);
   if (mode_ == Mode::kForward && (free < p_.stop_distance || now >= mode_until_)) {
     // Blocked: turn towards open space; leg over: turn by a random angle.
-    const double bearing = free < p_.stop_distance
-                               ? OpenBearing(scan, laser)
-                               : rng_.Uniform(-p_.max_random_turn, p_.max_random_turn);
+    double bearing = free < p_.stop_distance
+                         ? OpenBearing(scan, laser)
+                         : rng_.Uniform(-p_.max_random_turn, p_.max_random_turn);
+    if (std::abs(bearing) < kMinTurn) bearing = std::copysign(kMinTurn, bearing);
     turn_rate_ = bearing >= 0.0 ? p_.turn_speed : -p_.turn_speed;
     mode_ = Mode::kTurn;
     mode_until_ = now + std::abs(bearing) / p_.turn_speed;
   } else if (mode_ == Mode::kTurn && now >= mode_until_) {
-    mode_ = Mode::kForward;
-    mode_until_ = now + p_.mean_leg_time * rng_.Uniform(0.5, 1.5);
+    if (free < p_.stop_distance) {
+      mode_until_ = now + kMinTurn / p_.turn_speed;  // still blocked: keep turning the same way
+    } else {
+      mode_ = Mode::kForward;
+      mode_until_ = now + p_.mean_leg_time * rng_.Uniform(0.5, 1.5);
+    }
   }
   if (mode_ == Mode::kTurn) return {0.0, 0.0, turn_rate_};
   const double speed = p_.speed * std::clamp((free - p_.stop_distance) / 1.0, 0.3, 1.0);

@@ -8,7 +8,7 @@ duration: 60
 localization:
   initial_pose: known
 behaviour:
-  goals: [[3.0, 9.5], [12.0, 2.5], [20.0, 6.0], [3.0, 6.0]]
+  goals: [[3.0, 9.5], [10.0, 2.5], [20.0, 6.0], [3.0, 6.0]]
   speed: 0.5
 pedestrians:
   walkers:

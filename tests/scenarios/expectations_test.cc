@@ -52,6 +52,8 @@ TEST(Expectations, RejectsUnknownPlacesAndImpossibleMarkings) {
   EXPECT_THAT(ErrorOf("markings: [{places: [P2], windw: [0, 1]}]"), HasSubstr("unknown key"));
   EXPECT_THAT(ErrorOf("measures: [{measure: corruption_percent}]"),
               HasSubstr("one of max_above, max_below"));
+  EXPECT_THAT(ErrorOf("measures: [{max_above: 50}]"),
+              HasSubstr("expect.measures[0].measure: required key is missing"));
 }
 
 TEST(Expectations, SequenceMatchesInOrderOverTheDeduplicatedTimeline) {

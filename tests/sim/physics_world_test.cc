@@ -49,7 +49,7 @@ TEST(PhysicsWorld, OpenDoorsLetRaysThroughClosedDoorsDoNot) {
   EXPECT_NEAR(world.RayCast({2.0, 5.0}, 0.0, 30.0, 0.3, nullptr).range, 2.9, 1e-4);
 }
 
-TEST(PhysicsWorld, BitmapBecomesChainsAlongCellEdges) {
+TEST(PhysicsWorld, BitmapBecomesEdgesAlongCellBorders) {
   // A 40 x 40 free map at 0.1 m with a 1 m x 1 m occupied block at cells 10..19.
   OccupancyGrid map(40, 40, 0.1, Pose2{-2.0, -2.0, 0.0}, Cell::kFree);
   for (int y = 10; y < 20; ++y) {
@@ -59,9 +59,9 @@ TEST(PhysicsWorld, BitmapBecomesChainsAlongCellEdges) {
   w.name = "bitmap";
   PhysicsWorld world(w, map);
   // The block spans x, y in [-1, 0]: a ray from (-1.5, -0.5) along +x hits its face at x = -1.
-  EXPECT_NEAR(world.RayCast({-1.5, -0.5}, 0.0, 10.0, 0.3, nullptr).range, 0.5, 0.051);
+  EXPECT_NEAR(world.RayCast({-1.5, -0.5}, 0.0, 10.0, 0.3, nullptr).range, 0.5, 1e-4);
   EXPECT_NEAR(world.RayCast({-0.5, 1.0}, -std::numbers::pi / 2, 10.0, 0.3, nullptr).range, 1.0,
-              0.051);
+              1e-4);
   // Nothing else in the map: a ray away from the block finds nothing.
   EXPECT_TRUE(std::isinf(world.RayCast({0.5, 0.5}, 0.0, 10.0, 0.3, nullptr).range));
   const OccupancyGrid back = world.Rasterize(0.1, 0.0);

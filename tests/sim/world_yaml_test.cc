@@ -71,7 +71,7 @@ TEST(WorldYaml, BitmapWorldResolvesItsMapBesideTheFile) {
   const OccupancyGrid back = LoadMapServerMap(w.bitmap_yaml);
   PhysicsWorld world(w, back);
   EXPECT_NEAR(world.RayCast({1.0, 1.0}, -std::numbers::pi / 2, 5.0, 0.3, nullptr).range, 0.9,
-              0.051);
+              1e-4);
 }
 
 TEST(WorldYaml, MalformedBitmapMapIsRejected) {

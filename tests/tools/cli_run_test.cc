@@ -65,6 +65,9 @@ TEST(CliRun, BadPlacesAndKeysExitTwoWithTheLine) {
   r = RunCli("run " + Scenario("i.yaml", "expect:\n  markings: [{places: [P9, P10]}]\n"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("a possible marking"));
+  r = RunCli("run " + Scenario("g.yaml", "behaviour: {goals: [[12.0, 2.5]]}\n"));  // in a wall
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("g.yaml: behaviour.goals[0]: (12.00, 2.50) is outside the map"));
   r = RunCli("run " + Scenario("k.yaml", "behavior: {}\n"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("behavior: unknown key"));

@@ -45,6 +45,14 @@ TEST(YamlMap, RejectsWrongTypeNegativeAndNonFinite) {
   EXPECT_THAT(ErrorOf([&] { sub.Point("x"); }), HasSubstr("sub.x: expected a list of 2 numbers"));
 }
 
+TEST(YamlMap, RejectsDuplicateAndNonScalarKeys) {
+  YamlMap dup = Parse("seed: 1\nseed: 2\n");
+  dup.Seed("seed", 0);
+  EXPECT_THAT(ErrorOf([&] { dup.Finish(); }), HasSubstr("test.yaml:2:1: seed: duplicate key"));
+  YamlMap odd = Parse("? [a, b]\n: 1\n");
+  EXPECT_THAT(ErrorOf([&] { odd.Finish(); }), HasSubstr("expected a plain key"));
+}
+
 TEST(YamlMap, MissingRequiredKey) {
   YamlMap m = Parse("a: 1\n");
   EXPECT_THAT(ErrorOf([&] { m.String("robot"); }), HasSubstr("robot: required key is missing"));

@@ -38,6 +38,16 @@ TEST(RandomExplorer, DrivesOnInTheOpenAndTurnsAwayFromWalls) {
   EXPECT_NE(blocked.w, 0.0);
 }
 
+TEST(RandomExplorer, NeverDrivesForwardWhileBlocked) {
+  RandomExplorer e({}, Rng(3));
+  e.Command(WallAhead(7.9), {}, 0.0);
+  for (int i = 1; i < 200; ++i) {
+    const Twist t = e.Command(WallAhead(0.7), {}, 0.1 * i);  // the wall never goes away
+    EXPECT_EQ(t.vx, 0.0) << "at " << 0.1 * i << " s";
+    EXPECT_NE(t.w, 0.0);
+  }
+}
+
 TEST(RandomExplorer, SameSeedSameCommands) {
   RandomExplorer a({}, Rng(5)), b({}, Rng(5));
   for (int i = 0; i < 200; ++i) {
