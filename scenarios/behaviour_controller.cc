@@ -49,6 +49,7 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
   if (c.arrived) {
     path_.clear();
     ++goal_index_;
+    ++goals_reached_;
     if (goal_index_ >= spec_.goals.size()) {
       goal_index_ = 0;
       goals_done_ = !spec_.loop_goals;

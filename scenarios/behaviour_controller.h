@@ -25,6 +25,8 @@ class BehaviourController {
   // A goal the robot can stand at (inside the map, clear of obstacles by its radius).
   bool Reachable(Vec2 goal) const { return planner_.Traversable(goal); }
   std::optional<Vec2> goal() const;
+  // Goals reached so far (each arrival counts, also when the goals loop).
+  int goals_reached() const { return goals_reached_; }
 
  private:
   GridPlanner planner_;
@@ -34,6 +36,7 @@ class BehaviourController {
   double robot_radius_;
   std::size_t goal_index_ = 0;
   bool goals_done_ = false;
+  int goals_reached_ = 0;
   std::vector<Vec2> path_;
   double planned_at_ = -1e9;
 };

@@ -159,6 +159,13 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
   updates.reserve(result.records.size());
   for (const LoopRecord& r : result.records) updates.push_back(r.update);
   result.checks = CheckExpectations(scenario.expect, updates);
+  result.goals_reached = behaviour.goals_reached();
+  if (scenario.expect.goals_reached_at_least) {
+    const int want = *scenario.expect.goals_reached_at_least;
+    result.checks.push_back({"goals reached >= " + std::to_string(want),
+                             result.goals_reached >= want,
+                             std::to_string(result.goals_reached) + " reached"});
+  }
   return result;
 }
 

@@ -50,6 +50,7 @@ struct RunResult {
   double sim_seconds = 0.0;
   double max_error = 0.0;  // m, of the published position while it was known
   std::optional<double> first_p16;  // s
+  int goals_reached = 0;             // arrivals at the behaviour's goals
 };
 
 RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options = {});

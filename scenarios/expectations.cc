@@ -77,6 +77,9 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     p.Finish();
   }
   if (m.Has("converge_before")) e.converge_before = m.Number("converge_before", Range::Positive());
+  if (m.Has("goals_reached_at_least")) {
+    e.goals_reached_at_least = static_cast<int>(m.Integer("goals_reached_at_least", 1, 1000000));
+  }
   for (YamlMap entry : m.MapList("measures")) {
     MeasureExpectation x;
     if (!entry.Has("measure")) entry.String("measure");  // required: the error names the key

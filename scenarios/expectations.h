@@ -31,6 +31,7 @@ struct Expectations {
   std::optional<double> max_error_below;        // m, over [error_from, error_until]
   double error_from = 0.0, error_until = 1e18;
   std::optional<double> converge_before;  // s, first P16
+  std::optional<int> goals_reached_at_least;  // arrivals at behaviour goals (the run checks it)
   std::vector<MeasureExpectation> measures;
   // The max position error inside the pose_error window is lower than in the same run with
   // status switching disabled (always update with the scan, publish the best sample).

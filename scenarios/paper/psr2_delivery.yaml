@@ -19,3 +19,4 @@ expect:
   markings:
     - {places: [P5, P7, P12, P16], stay: true}
   pose_error: {final_below: 0.2, max_below: 0.5, window: [1, 60]}
+  goals_reached_at_least: 2

@@ -52,6 +52,9 @@ TEST(Expectations, RejectsUnknownPlacesAndImpossibleMarkings) {
   EXPECT_THAT(ErrorOf("markings: [{places: [P2], windw: [0, 1]}]"), HasSubstr("unknown key"));
   EXPECT_THAT(ErrorOf("measures: [{measure: corruption_percent}]"),
               HasSubstr("one of max_above, max_below"));
+  EXPECT_THAT(ErrorOf("goals_reached_at_least: 0"),
+              HasSubstr("goals_reached_at_least: expected an integer in [1, 1000000]"));
+  EXPECT_EQ(Read("goals_reached_at_least: 3").goals_reached_at_least, 3);
   EXPECT_THAT(ErrorOf("measures: [{max_above: 50}]"),
               HasSubstr("expect.measures[0].measure: required key is missing"));
 }
