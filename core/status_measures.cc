@@ -12,12 +12,7 @@ std::vector<double> RelativeErrors(const LaserScan& scan, const std::vector<doub
   std::vector<double> out;
   const std::size_t n = std::min(scan.ranges.size(), ref.size());
   for (std::size_t j = 0; j < n; ++j) {
-    const double z = scan.ranges[j];
-    const bool no_return = z == kNoReturn;
-    if (!no_return && !scan.IsValid(j)) continue;
-    const double zz = no_return ? scan.range_max : z;
-    const double rr = std::min(ref[j], scan.range_max);
-    out.push_back(std::abs(zz - rr) / std::max(rr, 1e-9));
+    if (const auto e = RelativeRangeError(scan, ref, j)) out.push_back(*e);
   }
   return out;
 }
@@ -78,6 +73,16 @@ StatusReport EvaluateStatus(double variance_m2, double reliability_percent,
           variance_m2 > t.variance_m2,
           reliability_percent >= t.reliability_percent,
           corruption_percent > t.corruption_percent};
+}
+
+std::optional<double> RelativeRangeError(const LaserScan& scan, const std::vector<double>& ref,
+                                         std::size_t j) {
+  const double z = scan.ranges[j];
+  const bool no_return = z == kNoReturn;
+  if (!no_return && !scan.IsValid(j)) return std::nullopt;
+  const double zz = no_return ? scan.range_max : z;
+  const double rr = std::min(ref[j], scan.range_max);
+  return std::abs(zz - rr) / std::max(rr, 1e-9);
 }
 
 }  // namespace dsloc

@@ -2,6 +2,7 @@
 // and the polygonal test. Source: Lee & Chung (2006) Sec. III-B..E, eq. (5)-(7).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/laser_scan.h"
@@ -22,6 +23,10 @@ double SampleVariance(const SampleSet& samples);
 
 // Range error of beam j as a fraction of the reference range. A no-return reading or reference is
 // compared as range_max; invalid readings (NaN, below range_min) are not sensor elements here.
+// |reading - reference| / reference for beam j, both capped at range_max (a no-return reading
+// compared as range_max); nullopt for an invalid reading (NaN, below range_min).
+std::optional<double> RelativeRangeError(const LaserScan& scan, const std::vector<double>& ref,
+                                         std::size_t j);
 // Percent of the usable beams whose error is < fraction (reliability, Sec. III-D), computed with
 // the reference ranges of the best sample.
 double ReliabilityPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction);

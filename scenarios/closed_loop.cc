@@ -7,6 +7,7 @@
 
 #include "core/io/input_error.h"
 #include "core/io/petri_net_yaml.h"
+#include "core/status_measures.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
@@ -30,12 +31,8 @@ std::vector<std::uint8_t> CorruptedBeams(const LaserScan& scan, const std::vecto
   std::vector<std::uint8_t> out(scan.ranges.size(), 0);
   const std::size_t n = std::min(scan.ranges.size(), ref.size());
   for (std::size_t j = 0; j < n; ++j) {
-    const double z = scan.ranges[j];
-    const bool no_return = z == kNoReturn;
-    if (!no_return && !scan.IsValid(j)) continue;
-    const double zz = no_return ? scan.range_max : z;
-    const double rr = std::min(ref[j], scan.range_max);
-    out[j] = std::abs(zz - rr) / std::max(rr, 1e-9) > fraction ? 1 : 0;
+    const auto e = RelativeRangeError(scan, ref, j);
+    out[j] = e && *e > fraction ? 1 : 0;
   }
   return out;
 }
@@ -94,7 +91,8 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
   RunResult result;
   Fnv1a hash;
   Twist command;
-  const auto total = static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
+  const auto total =
+      static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
   while (sim.tick() < total) {
     for (const KidnapEvent& k : scenario.kidnaps) {
       if (sim.tick() == std::llround(k.at * sim.physics_hz())) sim.robot().Teleport(k.to);

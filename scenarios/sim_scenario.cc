@@ -60,6 +60,19 @@ void ReadWalkers(YamlMap& crowd, CrowdSpec& spec) {
   }
 }
 
+// `size` copies of `proto` evenly on a circle of radius `spread` around `start`; a gather slot
+// turns with each walker's place on the circle.
+void AddRing(const WalkerSpec& proto, std::int64_t size, Vec2 start, double spread,
+             CrowdSpec& spec) {
+  for (std::int64_t k = 0; k < size; ++k) {
+    WalkerSpec w = proto;
+    const double a = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(size);
+    w.start = start + spread * Vec2{std::cos(a), std::sin(a)};
+    if (w.gather) w.gather->slot_angle += a;
+    spec.walkers.push_back(w);
+  }
+}
+
 // A group: `size` walkers placed on a small circle around `start`, sharing one route.
 void ReadGroups(YamlMap& crowd, CrowdSpec& spec) {
   int group_id = 0;
@@ -71,15 +84,8 @@ void ReadGroups(YamlMap& crowd, CrowdSpec& spec) {
     proto.spawn_time = m.NumberOr("spawn_time", 0.0, Range::NonNegative());
     ReadRouteKeys(m, proto);
     m.Finish();
-    for (std::int64_t k = 0; k < size; ++k) {
-      WalkerSpec w = proto;
-      const double a = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(size);
-      w.start = start + spread * Vec2{std::cos(a), std::sin(a)};
-      w.group = group_id;
-      if (w.gather) w.gather->slot_angle += a;
-      spec.walkers.push_back(w);
-    }
-    ++group_id;
+    proto.group = group_id++;
+    AddRing(proto, size, start, spread, spec);
   }
 }
 
@@ -114,13 +120,7 @@ void ReadGatherings(YamlMap& crowd, CrowdSpec& spec) {
     ReadRouteKeys(m, proto);
     m.Finish();
     if (!proto.gather) throw InputError(m.Where("gather") + ": a gathering needs a gather block");
-    for (std::int64_t k = 0; k < size; ++k) {
-      WalkerSpec w = proto;
-      const double a = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(size);
-      w.start = start + spread * Vec2{std::cos(a), std::sin(a)};
-      w.gather->slot_angle += a;
-      spec.walkers.push_back(w);
-    }
+    AddRing(proto, size, start, spread, spec);
   }
 }
 
