@@ -132,6 +132,7 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
     net_.HandleEvent(net_event::kInitialPose);
   } else {
     filter_.SetSamples(InitUniformFree(map_, params.counts.global_samples, init_rng_));
+    spread_pending_ = params.spread_candidates > 1;
   }
   net_.Settle();
 }
@@ -189,7 +190,7 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
       static_cast<int>(std::floor(random_fraction * static_cast<double>(filter_.samples().size())));
   if (random_count > 0) {
     SampleSet mixed = filter_.samples();
-    const SampleSet fresh = InitUniformFree(map_, random_count, init_rng_);
+    const SampleSet fresh = Spread(random_count, obs);
     std::copy(fresh.begin(), fresh.end(), mixed.end() - random_count);
     for (Sample& q : mixed) q.weight = 1.0 / static_cast<double>(mixed.size());
     filter_.SetSamples(std::move(mixed));
@@ -210,10 +211,28 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
   return w.degenerate;
 }
 
-void DiscreteStatusLocalizer::Respread() {
-  filter_.SetSamples(InitUniformFree(map_, params_.counts.global_samples, init_rng_));
+// n samples for a global (re-)search. With spread_candidates k > 1: k n poses uniform over free
+// space, weighed by this scan (RISF) and resampled to n, i.e. the first update of a k-times larger
+// uniform sample set (sampling importance resampling); the weights are then uniform again.
+SampleSet DiscreteStatusLocalizer::Spread(int n, const Observation& obs) {
+  const int k = std::max(1, params_.spread_candidates);
+  if (k == 1 || n < 1) return InitUniformFree(map_, std::max(1, n), init_rng_);
+  SampleSet pool = InitUniformFree(map_, k * n, init_rng_);
+  std::vector<Pose2> sensor;
+  sensor.reserve(pool.size());
+  for (const Sample& q : pool) sensor.push_back(filter_.SensorPose(q.pose));
+  const NormalizedWeights w = Normalize(risf_->Score(obs, sensor));
+  for (std::size_t i = 0; i < pool.size(); ++i) pool[i].weight = w.weights[i];
+  SampleSet out = LowVarianceResample(pool, n, init_rng_);
+  for (Sample& q : out) q.weight = 1.0 / static_cast<double>(out.size());
+  return out;
+}
+
+void DiscreteStatusLocalizer::Respread(const Observation& obs) {
+  filter_.SetSamples(Spread(params_.counts.global_samples, obs));
   w_slow_ = w_fast_ = 0.0;
   lost_count_ = 0;
+  stalled_count_ = 0;
   updated_at_odometry_.reset();
 }
 
@@ -261,7 +280,14 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     obs.scan = EvenlySpreadBeams(scan, params_.update_beams);
     obs.fan = FanOf(obs.scan);
     const Similarity& sim = step.update == SensorUpdate::kRisfAsf ? *risf_asf_ : *risf_;
-    step.degenerate = WeighAndResample(obs, sim);
+    if (spread_pending_) {
+      // The first update of a global start: the uniform samples are drawn again from the
+      // larger, scan-weighed pool (see Spread).
+      filter_.SetSamples(Spread(static_cast<int>(filter_.samples().size()), obs));
+      spread_pending_ = false;
+    } else {
+      step.degenerate = WeighAndResample(obs, sim);
+    }
     updated_at_odometry_ = odometry;
     scans_since_update_ = 0;
   } else {
@@ -293,8 +319,18 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
   const bool lost_now = net_.Has("P5") && net_.Has("P8") && (net_.Has("P3") || inconsistent);
   lost_count_ = lost_now ? lost_count_ + 1 : 0;
-  if (params_.lost_after_updates > 0 && lost_count_ >= params_.lost_after_updates) {
-    Respread();
+  // Skipping (P11) keeps the marking as it is: a wrong estimate that makes a static scene look
+  // dynamic (most beams shorter than it predicts, as with people) would never be corrected. A
+  // crowd moves on; a scene that stays "dynamic" this long while unreliable is taken as lost.
+  const bool stalled = net_.Has("P5") && net_.Has("P8") && net_.Has("P11");
+  stalled_count_ = stalled ? stalled_count_ + 1 : 0;
+  if ((params_.lost_after_updates > 0 && lost_count_ >= params_.lost_after_updates) ||
+      (params_.lost_after_skipped_scans > 0 &&
+       stalled_count_ >= params_.lost_after_skipped_scans)) {
+    Observation obs = full;
+    obs.scan = EvenlySpreadBeams(scan, params_.update_beams);
+    obs.fan = FanOf(obs.scan);
+    Respread(obs);
     step.respread = true;
     measure_after_update();
   }

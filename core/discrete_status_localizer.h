@@ -61,7 +61,8 @@ class DiscreteStatusLocalizer {
 
  private:
   void FireSituation(std::string_view yes, std::string_view no, bool condition);
-  void Respread();
+  SampleSet Spread(int n, const Observation& obs);
+  void Respread(const Observation& obs);
   bool DueForUpdate(const Pose2& odometry) const;
   bool WeighAndResample(const Observation& obs, const Similarity& sim);
 
@@ -80,7 +81,9 @@ class DiscreteStatusLocalizer {
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
   int lost_count_ = 0;
-  double w_slow_ = 0.0, w_fast_ = 0.0;        // Augmented MCL score averages
+  int stalled_count_ = 0;               // consecutive scans in P5, P8 and P11
+  bool spread_pending_ = false;         // a global start whose first update draws from the scan
+  double w_slow_ = 0.0, w_fast_ = 0.0;  // Augmented MCL score averages
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
 };

@@ -31,6 +31,10 @@ struct LocalizerParams {
   // is taken to be lost (kidnapped, or converged to a look-alike place) and the samples are
   // spread uniformly again; 0 disables it.
   int lost_after_updates = 15;
+  // Beyond the paper: after this many consecutive scans local (P5), unreliable (P8) and skipping
+  // the update (P11, a "dynamic" scene), the robot is taken to be lost too: a wrong estimate makes
+  // a static scene look dynamic for good, a crowd moves on (Fig. 8's lasts ~15 s). 0 disables it.
+  int lost_after_skipped_scans = 250;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status
   // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied
@@ -48,6 +52,10 @@ struct LocalizerParams {
   // Short- and long-term averages of the mean sample score; at each resampling a fraction
   // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a
   // wrong convergence or a kidnapping brings fresh hypotheses. 0 disables it.
+  // Beyond the paper: the samples of a respread and Augmented MCL's random samples are drawn
+  // from this many times as many uniform poses, weighed by the current scan and resampled (SIR);
+  // 1 draws them uniformly.
+  int spread_candidates = 1;
   double augmented_alpha_slow = 0.0;
   double augmented_alpha_fast = 0.0;
   // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",

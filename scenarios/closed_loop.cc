@@ -86,6 +86,13 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
                        "robot's radius");
     }
   }
+  for (const KidnapEvent& k : scenario.kidnaps) {
+    if (!behaviour.Reachable({k.to.x, k.to.y})) {
+      throw InputError(k.where + ": (" + JsonNumber(k.to.x, 2) + ", " + JsonNumber(k.to.y, 2) +
+                       ") is outside the map, inside an obstacle or closer to one than the "
+                       "robot's radius");
+    }
+  }
   const Pose2 laser = config.robot.lasers.front().pose;
 
   RunResult result;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/io/petri_net_yaml.h"
+#include "sim/trace.h"
 
 namespace dsloc {
 namespace {
@@ -56,11 +57,15 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
   p.status_switching = m.BoolOr("status_switching", true);
   p.lost_after_updates =
       static_cast<int>(m.IntegerOr("lost_after_updates", p.lost_after_updates, 0, 100000));
+  p.lost_after_skipped_scans = static_cast<int>(
+      m.IntegerOr("lost_after_skipped_scans", p.lost_after_skipped_scans, 0, 100000));
   p.roughening_xy = m.NumberOr("roughening_xy", p.roughening_xy, Range::NonNegative());
   p.roughening_theta =
       m.NumberOr("roughening_deg", p.roughening_theta / kDeg, Range::NonNegative()) * kDeg;
   p.unreliable_roughening =
       m.NumberOr("unreliable_roughening", p.unreliable_roughening, Range::Between(0.0, 100.0));
+  p.spread_candidates =
+      static_cast<int>(m.IntegerOr("spread_candidates", p.spread_candidates, 1, 1000));
   p.augmented_alpha_slow =
       m.NumberOr("augmented_alpha_slow", p.augmented_alpha_slow, Range::Between(0.0, 1.0));
   p.augmented_alpha_fast =
@@ -114,8 +119,17 @@ RunScenario LoadRunScenario(const std::string& path) {
   for (YamlMap e : m.MapList("events")) {
     KidnapEvent k;
     k.at = e.Number("at", Range::NonNegative());
+    if (!(k.at < s.sim.duration)) {
+      e.Fail("at",
+             "a time before the end of the run (duration " + JsonNumber(s.sim.duration, 2) + " s)");
+    }
+    if (!s.kidnaps.empty() && !(k.at > s.kidnaps.back().at)) {
+      e.Fail("at",
+             "a time after the previous event's (" + JsonNumber(s.kidnaps.back().at, 2) + " s)");
+    }
     const auto to = e.Numbers("kidnap", 3);
     k.to = {to[0], to[1], NormalizeAngle(to[2] * kDeg)};
+    k.where = e.Where("kidnap");
     e.Finish();
     s.kidnaps.push_back(k);
   }

@@ -12,9 +12,12 @@
 
 namespace dsloc {
 
+// `events: [{at, kidnap: [x, y, deg]}]`: at `at` the robot is carried to `to` (teleported in the
+// simulator; the odometry does not notice). Times strictly increase and lie inside the run.
 struct KidnapEvent {
   double at = 0.0;  // s
   Pose2 to;
+  std::string where;  // file:line:col: events[i].kidnap, for the run-time free-space check
 };
 
 struct BehaviourSpec {

@@ -14,7 +14,8 @@ localization:
   # Global search in a hall with look-alike places: more motion noise than for tracking, a
   # larger jitter while the estimate is unreliable (P8) so a cloud that collapsed next to the
   # true pose can still reach it, a patient lost detector, and Augmented MCL's random samples
-# when the scores fall (fresh hypotheses after a wrong convergence).
+  # when the scores fall (fresh hypotheses after a wrong convergence). The start, respreads and
+  # random samples are drawn from 20 x as many uniform poses weighed by the scan.
   motion_noise: [0.1, 0.1, 0.1, 0.1]
   roughening_xy: 0.01
   roughening_deg: 0.3
@@ -23,6 +24,7 @@ localization:
   lost_after_updates: 25
   augmented_alpha_slow: 0.01
   augmented_alpha_fast: 0.2
+  spread_candidates: 20
 behaviour:
   goals: [[4.2, 27.9], [5.0, 8.0]]
   speed: 0.5

@@ -20,8 +20,9 @@ bool AllPass(const RunResult& r) {
   return true;
 }
 
-// Issue bar: 95 of 100 seeds. Measured on seeds 1..20: 17/20, 1..40: 32/40; the floor
-// below only guards against regressions and does not claim the bar.
+// Issue bar: 95 of 100 seeds. Measured with spread_candidates 20 and the stalled-skip lost rule:
+// seeds 1..20 20/20, 1..100 90/100 (before both: 68/100). The floor below is that measurement
+// less a margin; it only guards against regressions and does not claim the bar.
 TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   const RunScenario s = Paper("fig6_global_to_local");
   int pass = 0;
@@ -31,7 +32,31 @@ TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
     pass += AllPass(RunClosedLoop(s, o)) ? 1 : 0;
   }
   std::printf("fig6_global_to_local: %d/20 seeds pass\n", pass);
-  EXPECT_GE(pass, 13);
+  EXPECT_GE(pass, 17);
+}
+
+// Kidnapping (issue #4): tracking, carried elsewhere at 20 s, lost, respread, localised again
+// with a final error below 0.10 m / 3 deg. Measured (spread_candidates 20): seeds 1..20 19/20,
+// 1..50 46/50 (the failures converge again on a look-alike place 7-14 m off). The floor below
+// is that measurement less a margin, a regression guard.
+TEST(PaperRates, KidnappedOverSeeds) {
+  const RunScenario s = Paper("kidnapped");
+  int pass = 0, left_p16 = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    const RunResult r = RunClosedLoop(s, o);
+    pass += AllPass(r) ? 1 : 0;
+    // The net left P16 after the kidnapping on every seed (the detector, not the re-search).
+    bool left = false;
+    for (const auto& rec : r.records) {
+      left = left || (rec.time > 20.0 && rec.step.source == PositionSource::kUnknown);
+    }
+    left_p16 += left ? 1 : 0;
+  }
+  std::printf("kidnapped: %d/20 seeds pass, %d/20 leave P16 for P17\n", pass, left_p16);
+  EXPECT_EQ(left_p16, 20);
+  EXPECT_GE(pass, 17);
 }
 
 // The marking sequence of Fig. 8 holds on every seed; the comparison with always-updating is

@@ -114,16 +114,39 @@ TEST(ClosedLoopRender, ParticlesAreDrawnWhereTheSamplesAreAndTheMarkingIsHighlig
   const cv::Mat without = r.Render(bare);
   const FrameLayout layout = r.Layout(c);
   // The heaviest particles are opaque: their colour lies at their pose, and only with particles.
-  std::vector<ParticleDraw> heavy = c.particles;
-  std::sort(heavy.begin(), heavy.end(),
-            [](const ParticleDraw& a, const ParticleDraw& b) { return a.weight > b.weight; });
-  int seen = 0, seen_without = 0;
-  for (int i = 0; i < 10; ++i) {
-    const PixelPoint p = layout.ToPixel(heavy[static_cast<std::size_t>(i)].pose.Translation());
-    seen += ColourNear(img, p, style::kParticle, 2, 40) ? 1 : 0;
+  // Particles are drawn in sample order, translucent by weight: one that a later particle within
+  // 0.3 m overlaps (a scan-informed spread clusters them) may show a blend, so it is left out.
+  std::vector<std::size_t> order(c.particles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return c.particles[a].weight > c.particles[b].weight;
+  });
+  int checked = 0, seen = 0, seen_without = 0;
+  for (int k = 0; k < 10; ++k) {
+    const std::size_t i = order[static_cast<std::size_t>(k)];
+    bool overdrawn = false;
+    for (std::size_t j = i + 1; j < c.particles.size() && !overdrawn; ++j) {
+      overdrawn = Distance(c.particles[i].pose, c.particles[j].pose) < 0.3;
+    }
+    // The robot and the pose markers are drawn over the particles.
+    for (const auto& marker : {c.true_pose, c.estimated_pose, c.odometry_pose}) {
+      overdrawn = overdrawn || (marker && Distance(c.particles[i].pose, *marker) < 1.0);
+    }
+    const PixelPoint p = layout.ToPixel(c.particles[i].pose.Translation());
     seen_without += ColourNear(without, p, style::kParticle, 2, 40) ? 1 : 0;
+    if (overdrawn) continue;
+    ++checked;
+    // Its colour: the particle colour at its weight's opacity over what is drawn without it.
+    const double alpha = 0.2 + 0.8 * c.particles[i].weight / c.particles[order[0]].weight;
+    const cv::Vec3b bg =
+        without.at<cv::Vec3b>(static_cast<int>(std::floor(p.y)), static_cast<int>(std::floor(p.x)));
+    Rgba top = style::kParticle;
+    top.a = static_cast<std::uint8_t>(std::lround(alpha * 255.0));
+    const Rgba want = testing_render::Blend(top, Rgba{bg[2], bg[1], bg[0], 255});
+    seen += ColourNear(img, p, want, 2, 40) ? 1 : 0;
   }
-  EXPECT_GE(seen, 8);
+  ASSERT_GE(checked, 3);
+  EXPECT_EQ(seen, checked) << checked << " checked";
   EXPECT_EQ(seen_without, 0);
   // The panel highlights exactly the record's marking.
   ASSERT_TRUE(c.marking.has_value());
