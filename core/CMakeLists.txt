@@ -16,9 +16,11 @@ target_sources(dsloc_core PRIVATE
   ray_cast_range_image.cc
   ray_cast_strip_table.cc
   ray_caster.cc
+  reference_field.cc
   resampling.cc
   sample_init.cc
   scan_lines.cc
+  scan_match_field.cc
   scan_registration.cc
   similarity_asf.cc
   similarity_baselines.cc

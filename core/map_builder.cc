@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace dsloc {
 
@@ -61,6 +62,7 @@ MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderPar
   out.poses.reserve(inputs.size());
   ScanRegistrar registrar(p.registrar);
   const Pose2 mount_inv = p.laser_mount.Inverse();
+  std::optional<Pose2> last_key;  // robot pose of the last scan added to the reference
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const Pose2 predicted =
         i == 0 ? p.initial_pose
@@ -81,7 +83,12 @@ MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderPar
       }
     }
     out.poses.push_back(pose);
-    if (p.registration && add) registrar.Add(pose * p.laser_mount, inputs[i].scan);
+    const bool key = !last_key || Distance(pose, *last_key) >= p.keyframe_xy ||
+                     AngleDistance(pose.theta, last_key->theta) >= p.keyframe_theta;
+    if (p.registration && add && key) {
+      registrar.Add(pose * p.laser_mount, inputs[i].scan);
+      last_key = pose;
+    }
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(inputs.size()));
   }
   out.grid = GridFromPoses(inputs, out.poses, p);

@@ -24,10 +24,15 @@ struct MapBuilderParams {
   bool registration = true;  // false: poses from odometry only
   RegistrationParams registrar;
   HimmParams himm = ModifiedHimm();
-  Pose2 laser_mount;        // laser frame in the robot frame
-  Pose2 initial_pose;       // map-frame robot pose of the first scan
-  double map_range = 30.0;  // m, longer readings are not mapped
-  double margin = 1.0;      // m around the mapped end points
+  Pose2 laser_mount;   // laser frame in the robot frame
+  Pose2 initial_pose;  // map-frame robot pose of the first scan
+  // Key scans: a registered scan joins the reference only once the robot has moved this far
+  // since the last scan that joined it, so certainty counts distinct viewpoints (a person walking
+  // by is hit once, then carved) whatever the scan rate. Every scan is registered and mapped.
+  double keyframe_xy = 0.2;     // m
+  double keyframe_theta = 0.1;  // rad
+  double map_range = 30.0;      // m, longer readings are not mapped
+  double margin = 1.0;          // m around the mapped end points
   bool extract_features = true;
 };
 

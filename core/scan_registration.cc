@@ -9,10 +9,6 @@
 namespace dsloc {
 namespace {
 
-constexpr std::int64_t kBias = std::int64_t{1} << 30;
-
-std::int64_t Key(int x, int y) { return ((y + kBias) << 32) | (x + kBias); }
-
 // The matched beams: every stride-th reading, readings beyond max_range made "no return", and
 // each reading shortened by `bias`: the caster returns the distance to the face where a ray enters
 // the end point's cell, on average half a cell before the end point itself. Without this the
@@ -38,25 +34,37 @@ LaserScan MatchScan(const LaserScan& s, int stride, double max_range, double bia
 
 ScanRegistrar::ScanRegistrar(const RegistrationParams& params) : p_(params) {}
 
-void ScanRegistrar::AddCell(int x, int y) {
-  // An end point within dedup_radius cells of a reference cell adds evidence to that cell
-  // instead of a new one (0 disables this).
-  const int rad = p_.dedup_radius;
-  for (int dy = -rad; dy <= rad; ++dy) {
-    for (int dx = -rad; dx <= rad; ++dx) {
-      if (dx == 0 && dy == 0) continue;
-      const auto it = hits_.find(Key(x + dx, y + dy));
-      if (it != hits_.end()) {
-        ++it->second;
-        return;
-      }
-    }
+std::size_t ScanRegistrar::reference_cells() const {
+  std::size_t n = 0;
+  certainty_.ForEach([&](int, int, int c) { n += c >= p_.reference_threshold ? 1 : 0; });
+  return n;
+}
+
+void ScanRegistrar::AddCell(int x, int y) { certainty_.At(x, y) += p_.hit_increment; }
+
+// Modified HIMM without bounds (Sec. II-C): every cell a beam crossed loses 1, so a cell seen
+// empty many times stays below the threshold when a person briefly stands in it.
+void ScanRegistrar::Carve(Vec2 from, Vec2 to) {
+  const std::vector<CellIndex> cells = TraverseCells(from, to);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    int& c = certainty_.At(cells[k].x, cells[k].y);
+    c = std::max(c - 1, p_.free_floor);
   }
-  ++hits_[Key(x, y)];
 }
 
 void ScanRegistrar::Add(const Pose2& pose, const LaserScan& scan) {
   const double inv = 1.0 / p_.resolution;
+  const Vec2 origin = inv * pose.Translation();
+  if (p_.carve) {  // first the free space the beams crossed, then their end points
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) continue;
+      const double a = pose.theta + scan.BeamAngle(i);
+      const double free_length = scan.ranges[i] - p_.carve_margin;
+      if (free_length <= 0.0) continue;
+      Carve(origin, origin + (inv * free_length) * Vec2{std::cos(a), std::sin(a)});
+    }
+  }
+  const double gap = p_.matcher == "risf" ? p_.connect_gap : 0.0;
   std::optional<Vec2> previous;  // the last end point, in lattice cells
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) {
@@ -68,7 +76,7 @@ void ScanRegistrar::Add(const Pose2& pose, const LaserScan& scan) {
     const Vec2 q{(pose.x + r * std::cos(a)) * inv, (pose.y + r * std::sin(a)) * inv};
     // Consecutive end points closer than connect_gap are joined: a wall seen at 20 m has its
     // points 0.35 m apart, and rays cast against the reference must not slip between them.
-    if (previous && ((q - *previous).Norm() * p_.resolution) < p_.connect_gap) {
+    if (previous && ((q - *previous).Norm() * p_.resolution) < gap) {
       const std::vector<CellIndex> cells = TraverseCells(*previous, q);
       for (std::size_t k = 1; k + 1 < cells.size(); ++k) AddCell(cells[k].x, cells[k].y);
     }
@@ -84,18 +92,19 @@ void ScanRegistrar::RebuildWindow(Vec2 centre) {
   const int cx = static_cast<int>(std::floor(centre.x / p_.resolution));
   const int cy = static_cast<int>(std::floor(centre.y / p_.resolution));
   OccupancyGrid g(2 * half, 2 * half, p_.resolution,
-                  {(cx - half) * p_.resolution, (cy - half) * p_.resolution, 0.0}, Cell::kFree);
-  for (int y = cy - half; y < cy + half; ++y) {  // one ordered range query per row
-    for (auto it = hits_.lower_bound(Key(cx - half, y));
-         it != hits_.end() && it->first < Key(cx + half, y); ++it) {
-      if (it->second < p_.min_hits) continue;
-      const int x = static_cast<int>((it->first & 0xffffffffLL) - kBias);
-      g.Set({x - (cx - half), y - (cy - half)}, Cell::kOccupied);
-    }
-  }
+                  {(cx - half) * p_.resolution, (cy - half) * p_.resolution, 0.0},
+                  Cell::kUnknown);  // cells no beam reached
+  certainty_.ForEachIn(cx - half, cy - half, cx + half, cy + half, [&](int x, int y, int c) {
+    g.Set({x - (cx - half), y - (cy - half)},
+          c >= p_.reference_threshold ? Cell::kOccupied : Cell::kFree);
+  });
   window_.emplace(std::move(g));
-  caster_ = MakeRayCaster(p_.caster, *window_);
-  features_ = p_.use_asf ? ExtractFeatureMap(*window_) : FeatureMap{};
+  if (p_.matcher == "field") {
+    field_.emplace(*window_, p_.field_cap);
+  } else {
+    caster_ = MakeRayCaster(p_.caster, *window_);
+    features_ = p_.use_asf ? ExtractFeatureMap(*window_) : FeatureMap{};
+  }
   window_centre_ = centre;
   since_rebuild_ = 0;
   ++rebuilds_;
@@ -124,6 +133,45 @@ RegistrationResult ScanRegistrar::Register(const Pose2& predicted, const LaserSc
       std::abs(predicted.y - window_centre_.y) > quarter) {
     RebuildWindow(predicted.Translation());
   }
+  return p_.matcher == "field" ? RegisterOnField(predicted, scan) : RegisterByRisf(predicted, scan);
+}
+
+RegistrationResult ScanRegistrar::RegisterOnField(const Pose2& predicted,
+                                                  const LaserScan& scan) const {
+  RegistrationResult out;
+  out.pose = predicted;
+  std::vector<Vec2> points;  // end points in the sensor frame, every stride-th beam
+  for (std::size_t i = 0; i < scan.ranges.size();
+       i += static_cast<std::size_t>(std::max(p_.beam_stride, 1))) {
+    if (!scan.IsValid(i) || scan.ranges[i] > p_.max_range) continue;
+    const double a = scan.BeamAngle(i);
+    points.push_back({scan.ranges[i] * std::cos(a), scan.ranges[i] * std::sin(a)});
+  }
+  const FieldMatch m = MatchOnField(*field_, points, predicted, p_.field);
+  out.candidates = m.candidates;
+  out.inlier_fraction = InlierFraction(*field_, points, m.pose, p_.inlier_distance);
+  // Overlap: end points that land in observed (free or occupied) cells of the window.
+  const double c = std::cos(m.pose.theta), s = std::sin(m.pose.theta);
+  int observed = 0;
+  for (const Vec2& pt : points) {
+    const Vec2 q{m.pose.x + c * pt.x - s * pt.y, m.pose.y + s * pt.x + c * pt.y};
+    observed += window_->AtOrUnknown(window_->WorldToCell(q)) != Cell::kUnknown ? 1 : 0;
+  }
+  out.overlap_fraction =
+      points.empty() ? 0.0 : static_cast<double>(observed) / static_cast<double>(points.size());
+  if (out.inlier_fraction >= p_.field_min_inliers) {
+    out.pose = m.pose;
+    out.registered = true;
+  } else if (out.overlap_fraction < p_.min_overlap_fraction) {
+    out.novel = true;  // mostly unseen space: keep the prediction, add the scan
+  }  // else: end points in space seen empty before (a person in front): rejected, not added
+  return out;
+}
+
+RegistrationResult ScanRegistrar::RegisterByRisf(const Pose2& predicted,
+                                                 const LaserScan& scan) const {
+  RegistrationResult out;
+  out.pose = predicted;
   const LaserScan m =
       MatchScan(scan, std::max(p_.beam_stride, 1), p_.max_range, 0.5 * p_.resolution);
   const Observation obs = p_.use_asf ? MakeObservation(m)

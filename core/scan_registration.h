@@ -1,5 +1,5 @@
-// Scan registration against all previous scans: a growing hit map of every registered scan and a
-// coarse-to-fine RISF (optionally + ASF) pose search around the odometry prediction.
+// Scan registration against all previous scans: a growing hit map of every registered scan, matched
+// on its distance field (default) or by a coarse-to-fine RISF (optionally + ASF) pose search.
 // Source: Lee & Chung (2006) Sec. II-C 1)-2) ("localization in reverse", s_t against s_1..s_t-1).
 #pragma once
 
@@ -9,24 +9,51 @@
 #include <optional>
 #include <string>
 
+#include "core/certainty_tiles.h"
 #include "core/feature_map.h"
 #include "core/laser_scan.h"
 #include "core/occupancy_grid.h"
 #include "core/pose2.h"
 #include "core/ray_caster.h"
+#include "core/reference_field.h"
+#include "core/scan_match_field.h"
 #include "core/similarity.h"
 
 namespace dsloc {
 
 struct RegistrationParams {
+  // "field": correlative search + Gauss-Newton on the distance field of the reference window
+  // (core/scan_match_field.h); "risf": the coarse-to-fine RISF (+ASF) pattern search below,
+  // scored by ray casting into the window (the paper's "localization in reverse").
+  std::string matcher = "field";
+  FieldMatchParams field;
+  double field_cap = 0.5;  // m, distances are capped here
+  // Field matcher gating: registered when at least field_min_inliers of the end points lie within
+  // inlier_distance of the reference; otherwise the prediction is kept, and the scan is added
+  // when fewer than min_overlap_fraction of its end points land in observed cells ("novel"),
+  // or rejected (not added: a person in front of the laser) when they land in space seen empty.
+  double field_min_inliers = 0.3;
   double resolution = 0.05;  // m, reference lattice
-  double window = 40.0;      // m, side of the square reference window cast against
-  int rebuild_every = 5;     // scans between two rebuilds of the window
+  double window = 40.0;      // m, side of the square reference window matched against
+  int rebuild_every = 1;     // scans between two rebuilds of the window
   int beam_stride = 2;       // every n-th beam is matched
   double max_range = 20.0;   // m, longer readings count as "no return" when matching
-  int min_hits = 1;          // reference cell occupied after this many end points
-  double connect_gap = 0.5;  // m, consecutive end points closer than this are joined
-  int dedup_radius = 0;      // cells; see ScanRegistrar::Add
+  // The reference keeps the paper's modified-HIMM certainty per lattice cell over all added
+  // scans, without bounds: +hit_increment on a beam's end cell, -1 on every cell the beam
+  // crossed (carve). A cell is reference once its certainty reaches reference_threshold, so a
+  // person walking through space seen empty before never joins it, and one who walked by where
+  // nothing was seen yet is carved away again by later beams.
+  int hit_increment = 3;
+  int reference_threshold = 3;
+  // Free evidence is kept down to free_floor (a closed door joins the reference after three
+  // hits), and beams carve only up to carve_margin before their end point, so a wall seen at a
+  // grazing angle is not carved by the beams that end on it.
+  int free_floor = -6;
+  double carve_margin = 0.15;  // m
+  bool carve = true;
+  // risf matcher only: consecutive end points closer than this are joined, so that cast rays
+  // cannot slip through a far wall (the field matcher reads distances and needs no joining).
+  double connect_gap = 0.5;  // m
   bool use_asf = false;      // "risf+asf" when the scan and the window have lines
   // Matching score (MakeSimilarity name): "risf" (eq. (3); + ASF eq. (4) with use_asf) or a
   // baseline such as "likelihood_field".
@@ -60,10 +87,10 @@ struct RegistrationResult {
   int candidates = 0;  // poses scored
 };
 
-// Matches scans against the union of all scans added before (its cost per scan is bounded by
-// the window size and the search pattern, not by the number of previous scans: the hit store is
-// an ordered map queried row by row inside the window, and the window is rebuilt every
-// rebuild_every scans or when the prediction leaves its central half).
+// Matches scans against the certainty of all scans added before. Its cost per scan is bounded by
+// the window and the search, not by the number of previous scans: the certainty lives in 64 x 64
+// cell tiles read tile by tile inside the window, and the window is rebuilt after every
+// rebuild_every added scans or when the prediction leaves its central half.
 class ScanRegistrar {
  public:
   explicit ScanRegistrar(const RegistrationParams& params);
@@ -72,19 +99,23 @@ class ScanRegistrar {
   RegistrationResult Register(const Pose2& predicted, const LaserScan& scan);
   // Adds the scan's end points seen from `pose` to the reference.
   void Add(const Pose2& pose, const LaserScan& scan);
-  std::size_t reference_cells() const { return hits_.size(); }
+  std::size_t reference_cells() const;  // cells at or above the threshold
   int rebuilds() const { return rebuilds_; }
 
  private:
   void AddCell(int x, int y);
+  void Carve(Vec2 from, Vec2 to);
   void RebuildWindow(Vec2 centre);
+  RegistrationResult RegisterOnField(const Pose2& predicted, const LaserScan& scan) const;
+  RegistrationResult RegisterByRisf(const Pose2& predicted, const LaserScan& scan) const;
   std::vector<double> Score(const Observation& obs, const std::vector<Pose2>& poses,
                             double floor) const;
 
   RegistrationParams p_;
-  std::map<std::int64_t, int> hits_;  // lattice cell key -> end points
+  CertaintyTiles certainty_;  // lattice cell -> certainty (signed, floored at free_floor)
   std::optional<OccupancyGrid> window_;
   std::unique_ptr<RayCaster> caster_;
+  std::optional<ReferenceField> field_;
   FeatureMap features_;
   Vec2 window_centre_;
   int since_rebuild_ = 0;

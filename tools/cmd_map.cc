@@ -43,8 +43,23 @@ void SaveMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) 
   if (ec) throw InputError(yaml_path + ": cannot write: " + ec.message());
 }
 
+// time_s, the built pose, the reference pose and the position error, one row per scan.
+void WriteTrajectoryCsv(const std::string& path, const MapSource& src,
+                        const std::vector<Pose2>& poses) {
+  std::string csv = "time_s,x,y,theta,ref_x,ref_y,ref_theta,error_m\n";
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Pose2& a = poses[i];
+    const Pose2& b = src.reference[i];
+    csv += Fixed(src.times[i], 3) + "," + Fixed(a.x, 4) + "," + Fixed(a.y, 4) + "," +
+           Fixed(a.theta, 5) + "," + Fixed(b.x, 4) + "," + Fixed(b.y, 4) + "," + Fixed(b.theta, 5) +
+           "," + Fixed(Distance(a, b), 4) + "\n";
+  }
+  WriteFileAtomically(path, csv);
+}
+
 struct BuildOptions {
-  std::string input, output, himm = "modified", poses = "registered";
+  std::string input, output, himm = "modified", poses = "registered", matcher = "field";
+  std::string trajectory;  // CSV of the built poses against the reference, if given
   double resolution = 0.05;
   bool no_registration = false, skip_malformed = false, json = false;
 };
@@ -55,6 +70,7 @@ int RunBuild(const BuildOptions& o) {
   MapBuilderParams p;
   p.himm = o.himm == "original" ? OriginalHimm() : ModifiedHimm();
   p.registrar.resolution = o.resolution;
+  p.registrar.matcher = o.matcher;
   p.laser_mount = src.laser_mount;
   // The map frame is the reference frame at the first scan, so that maps and trajectories
   // compare with those of the reference poses directly.
@@ -73,6 +89,7 @@ int RunBuild(const BuildOptions& o) {
     std::cerr << "\n";
   }
   SaveMapAtomically(r.grid, o.output);
+  if (!o.trajectory.empty()) WriteTrajectoryCsv(o.trajectory, src, r.poses);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const TrajectoryError ate = CompareTrajectories(r.poses, src.reference);
   std::optional<MapAgreement> truth;
@@ -161,6 +178,12 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
   build->add_option("--poses", b->poses, "registered, or reference (the log's corrected poses)")
       ->check(CLI::IsMember({"registered", "reference"}));
   build->add_flag("--no-registration", b->no_registration, "odometry poses only");
+  build->add_option("--trajectory", b->trajectory,
+                    "CSV of the built poses vs the reference poses (time_s,x,y,theta,ref_...)");
+  build
+      ->add_option("--matcher", b->matcher,
+                   "field (distance-field search + Gauss-Newton) or risf (RISF pattern search)")
+      ->check(CLI::IsMember({"field", "risf"}));
   build->add_option("--resolution", b->resolution, "m per cell")->check(CLI::PositiveNumber);
   build->add_flag("--skip-malformed", b->skip_malformed, "skip and count malformed log lines");
   build->add_flag("--json", b->json, "machine-readable summary");

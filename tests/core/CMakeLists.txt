@@ -21,6 +21,9 @@ add_subdirectory(petri)
 add_subdirectory(planning)
 dsloc_add_test(dsloc_map_building_tests
   SOURCES
+    certainty_tiles_test.cc
     himm_test.cc
     map_builder_test.cc
+    reference_field_test.cc
+    scan_match_field_test.cc
   LIBS dsloc_core)

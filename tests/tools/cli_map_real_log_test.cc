@@ -19,11 +19,12 @@ namespace fs = std::filesystem;
 
 struct LogCase {
   const char* name;
-  // Regression bounds: measured at 384c28e x 1.5 (ATE) and x 0.5 (F1). Registration does NOT
-  // beat the raw odometry of these logs yet (odometry-only ATE mean 0.088 / 0.537 / 1.316 m,
-  // F1 0.537 / 0.146 / 0.126 for Freiburg / ACES / Intel); see the issue 5 report.
+  // Regression bounds: the field matcher's figures x 1.5 (ATE) and x 0.5 (F1).
   double max_ate_mean;  // m, registered trajectory vs reference poses
   double min_f1;        // registered map vs reference-pose map, within one cell
+  // Where registration beats the raw odometry (measured), the test holds it to that.
+  bool beats_odometry_ate;
+  bool beats_odometry_f1;
 };
 
 // Printed in CTest names (the default would print the bytes, a pointer among them).
@@ -44,16 +45,28 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const auto cmp = RunCli("map compare " + reg + " " + ref + " --json");
   ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
-  std::cerr << c.name << " build: " << r2.out << c.name << " compare: " << cmp.out;
-  EXPECT_LT(JsonNumber(r2.out, "ate_mean_m"), c.max_ate_mean);
-  EXPECT_GT(JsonNumber(cmp.out, "f1"), c.min_f1);
-  EXPECT_GT(JsonNumber(r2.out, "registered"), 0.1 * JsonNumber(r2.out, "scans"));
+  const std::string odo = dir + c.name + "_odo.yaml";
+  const auto r3 = RunCli("map build " + log.string() + " -o " + odo + " --no-registration --json");
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  const auto cmp_odo = RunCli("map compare " + odo + " " + ref + " --json");
+  ASSERT_EQ(cmp_odo.exit_code, 0) << cmp_odo.err;
+  std::cerr << c.name << " build: " << r2.out << c.name << " compare: " << cmp.out << c.name
+            << " odometry: " << r3.out << c.name << " odometry compare: " << cmp_odo.out;
+  const double ate = JsonNumber(r2.out, "ate_mean_m"), f1 = JsonNumber(cmp.out, "f1");
+  EXPECT_LT(ate, c.max_ate_mean);
+  EXPECT_GT(f1, c.min_f1);
+  EXPECT_GT(JsonNumber(r2.out, "registered"), 0.9 * JsonNumber(r2.out, "scans"));
+  if (c.beats_odometry_ate) EXPECT_LT(ate, JsonNumber(r3.out, "ate_mean_m"));
+  if (c.beats_odometry_f1) EXPECT_GT(f1, JsonNumber(cmp_odo.out, "f1"));
 }
 
-// Measured ATE mean / F1: Freiburg 0.919 m / 0.083, ACES 4.164 m / 0.113, Intel 3.234 m / 0.084.
+// Measured ATE mean / F1, registered vs raw odometry: Freiburg 0.093 m / 0.700 vs 0.088 m /
+// 0.537 (this log's odometry is as good as registration without loop closure); ACES 0.161 m /
+// 0.526 vs 0.537 m / 0.146; Intel 0.243 m / 0.393 vs 1.316 m / 0.126.
 INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
-                         testing::Values(LogCase{"freiburg-101", 1.4, 0.04},
-                                         LogCase{"aces", 6.3, 0.06}, LogCase{"intel", 4.9, 0.04}),
+                         testing::Values(LogCase{"freiburg-101", 0.14, 0.35, false, true},
+                                         LogCase{"aces", 0.24, 0.26, true, true},
+                                         LogCase{"intel", 0.365, 0.2, true, true}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;

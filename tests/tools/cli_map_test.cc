@@ -70,11 +70,11 @@ Built Build(const std::string& args, const std::string& out) {
 
 // Fig. 5: (a) odometry only, (b)+(c) registered + original HIMM, (d) registered + modified HIMM,
 // and the reference (true poses), each against the ground-truth grid (PhysicsWorld::Rasterize).
-// Measured at 954ce57+ (seed 5, 740 scans): ATE mean/RMSE/max odometry 1.084/1.554/3.601 m,
-// registered 1.103/1.226/1.824 m; truth F1 odometry 0.154, registered+modified 0.152,
-// registered+original 0.130, reference+modified 0.464, reference+original 0.453; cells > 2 cells
-// from any obstacle: reference original 208 vs modified 31, registered original 6516 vs
-// modified 2242.
+// Measured with the field matcher (seed 5, 740 scans): ATE mean/RMSE/max odometry
+// 1.084/1.554/3.601 m, registered 0.069/0.081/0.413 m; truth F1 odometry 0.154, registered +
+// modified 0.507, registered + original 0.496, reference + modified 0.464, reference + original
+// 0.453; cells > 2 cells from any obstacle: reference original 208 vs modified 31, registered
+// original 246 vs modified 31; registered vs reference map F1 0.943.
 // One test (CTest runs every case in its own process: the builds would repeat per case).
 TEST(CliMap, Fig5FourMaps) {
   const Built odo = Build("--no-registration --himm modified", "fig5_odometry.yaml");
@@ -87,27 +87,20 @@ TEST(CliMap, Fig5FourMaps) {
   EXPECT_LT(ref_mod.phantom, 0.5 * ref_orig.phantom);
   EXPECT_LT(mod.phantom, 0.5 * orig.phantom);
   EXPECT_GT(ref_mod.f1, ref_orig.f1);
-  // Registration bounds the drift of odometry.
-  EXPECT_LT(mod.ate_max, 0.7 * odo.ate_max);  // measured 1.824 vs 3.601 m
-  EXPECT_LT(mod.ate, 1.3);                    // measured 1.103 m (odometry 1.084 m)
-  // The paper's claim "registration beats odometry only" on the truth grid is NOT met by this
-  // registration (F1 0.152 vs 0.154); see DISABLED_RegistrationBeatsOdometryOnTheTruthGrid.
+  // The paper's claim: registration beats odometry only, on the truth grid and in pose.
+  EXPECT_GT(mod.f1, 2.0 * odo.f1);       // measured 0.507 vs 0.154
+  EXPECT_LT(mod.ate, 0.2);               // measured 0.069 m (odometry 1.084 m)
+  EXPECT_LT(mod.ate_max, 0.7);           // measured 0.413 m (odometry 3.601 m)
+  EXPECT_GT(mod.f1, ref_mod.f1 - 0.05);  // as good as the true-pose map (0.507 vs 0.464)
   const auto cmp = RunCli("map compare " + Tmp("fig5_modified.yaml") + " " +
                           Tmp("fig5_ref_modified.yaml") + " --json");
   ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
   std::cerr << "compare: " << cmp.out;
-  EXPECT_GT(JsonNumber(cmp.out, "f1"), 0.0);
+  EXPECT_GT(JsonNumber(cmp.out, "f1"), 0.8);  // measured 0.943
   EXPECT_TRUE(fs::exists(Tmp("fig5_modified_diff.png")));
   const auto self = RunCli("map compare " + Tmp("fig5_ref_modified.yaml") + " " +
                            Tmp("fig5_ref_modified.yaml") + " --json");
   EXPECT_EQ(JsonNumber(self.out, "f1"), 1.0);
-}
-
-// The paper's claim, kept visible and disabled until the matcher holds a correct pose.
-TEST(CliMap, DISABLED_RegistrationBeatsOdometryOnTheTruthGrid) {
-  const Built odo = Build("--no-registration --himm modified", "fig5_odometry2.yaml");
-  const Built mod = Build("--himm modified", "fig5_modified2.yaml");
-  EXPECT_GT(mod.f1, odo.f1);
 }
 
 }  // namespace
