@@ -101,6 +101,14 @@ void ReadBehaviour(YamlMap m, BehaviourSpec& b) {
 
 }  // namespace
 
+LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerParams& defaults,
+                                    DriveType drive) {
+  RunScenario s;
+  s.localizer = defaults;
+  ReadLocalization(YamlMap::LoadFile(path), s, drive);
+  return s.localizer;
+}
+
 RunScenario LoadRunScenario(const std::string& path) {
   YamlMap m = YamlMap::LoadFile(path);
   RunScenario s;

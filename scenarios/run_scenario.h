@@ -42,4 +42,10 @@ struct RunScenario {
 
 RunScenario LoadRunScenario(const std::string& path);
 
+// A file holding only a `localization:` block's keys (scenarios/README.md), e.g. for
+// `dsloc replay --localization`: the localizer parameters over `defaults` for a robot with
+// `drive`. initial_pose, map_resolution and feature_map are validated but belong to scenarios.
+LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerParams& defaults,
+                                    DriveType drive);
+
 }  // namespace dsloc

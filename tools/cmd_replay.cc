@@ -10,6 +10,7 @@
 #include "core/io/map_server.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/trajectory_error.h"
+#include "scenarios/run_scenario.h"
 #include "tools/cli_common.h"
 #include "tools/map_inputs.h"
 
@@ -23,7 +24,7 @@ std::string Fixed(double v, int digits) {
 }
 
 struct ReplayOptions {
-  std::string log, map;
+  std::string log, map, localization;
   std::uint64_t seed = 1;
   bool features = false, skip_malformed = false, json = false, quiet = false;
 };
@@ -35,12 +36,15 @@ std::string Join(const std::vector<std::string>& v) {
 }
 
 int RunReplay(const ReplayOptions& o) {
+  LocalizerParams params;  // bad parameters fail before the log is read
+  if (!o.localization.empty()) {
+    params = LoadLocalizerParams(o.localization, params, DriveType::kDifferential);
+  }
   const MapSource src = LoadMapSource(o.log, o.skip_malformed);
   const OccupancyGrid map = LoadMapServerMap(o.map);
   std::optional<FeatureMap> features;
   if (o.features) features = ExtractFeatureMap(map);
   LoadedPetriNet net = LoadLocalizationNet();
-  LocalizerParams params;
   params.laser_in_base = src.laser_mount;
   DiscreteStatusLocalizer loc(map, features, std::move(net.net), std::move(net.initial), params,
                               o.seed);
@@ -103,6 +107,8 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
   c->add_option("log", o->log, "CARMEN log (.log, .gz) or sim scenario (.yaml)")->required();
   c->add_option("--map", o->map, "map_server map YAML")->required();
   c->add_option("--seed", o->seed, "localizer seed");
+  c->add_option("--localization", o->localization,
+                "YAML of localizer parameters (the keys of a scenario's localization: block)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");
   c->add_flag("--skip-malformed", o->skip_malformed, "skip and count malformed log lines");
   c->add_flag("--json", o->json, "machine-readable output");

@@ -75,6 +75,18 @@ Built Build(const std::string& args, const std::string& out) {
 // modified 0.507, registered + original 0.496, reference + modified 0.464, reference + original
 // 0.453; cells > 2 cells from any obstacle: reference original 208 vs modified 31, registered
 // original 246 vs modified 31; registered vs reference map F1 0.943.
+TEST(CliMap, ReplayRejectsAnUnknownLocalizationKey) {
+  const std::string params = Tmp("bad_localization.yaml");
+  {
+    std::ofstream f(params);
+    f << "thresholds: {corruption_percent: 80}\nlost_after_update: 40\n";
+  }
+  const auto r = RunCli("replay no_such.log --map no_such.yaml --localization " + params);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lost_after_update"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad_localization.yaml"), std::string::npos) << r.err;
+}
+
 // One test (CTest runs every case in its own process: the builds would repeat per case).
 TEST(CliMap, Fig5FourMaps) {
   const Built odo = Build("--no-registration --himm modified", "fig5_odometry.yaml");
