@@ -21,8 +21,8 @@ bool AllPass(const RunResult& r) {
 }
 
 // Issue bar: 95 of 100 seeds. Measured with spread_candidates 20 and the stalled-skip lost rule:
-// seeds 1..20 20/20, 1..100 90/100 (before both: 68/100). The floor below is that measurement
-// less a margin; it only guards against regressions and does not claim the bar.
+// seeds 1..20 20/20, 1..100 90/100, 101..200 95/100 (before both: 68 of 1..100). The floor is
+// the 1..20 measurement less a margin; it only guards against regressions, not the bar.
 TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   const RunScenario s = Paper("fig6_global_to_local");
   int pass = 0;
@@ -36,9 +36,10 @@ TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
 }
 
 // Kidnapping (issue #4): tracking, carried elsewhere at 20 s, lost, respread, localised again
-// with a final error below 0.10 m / 3 deg. Measured (spread_candidates 20): seeds 1..20 19/20,
-// 1..50 46/50 (the failures converge again on a look-alike place 7-14 m off). The floor below
-// is that measurement less a margin, a regression guard.
+// with a final error below 0.10 m / 3 deg. Measured (spread_candidates 20, stalled-skip rule):
+// seeds 1..20 19/20, 1..100 92/100 (failures: a look-alike place 7-19 m off, or the search not
+// over by the end of the run). The floor is the 1..20 measurement less a margin, a regression
+// guard.
 TEST(PaperRates, KidnappedOverSeeds) {
   const RunScenario s = Paper("kidnapped");
   int pass = 0, left_p16 = 0;
