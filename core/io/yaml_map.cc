@@ -76,7 +76,10 @@ void YamlMap::Fail(const std::string& key, const std::string& expected) const {
   throw InputError(Where(key) + ": expected " + expected + ", got " + (n ? Show(n) : "nothing"));
 }
 
-bool YamlMap::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool YamlMap::Has(const std::string& key) const {
+  asked_.insert(key);
+  return static_cast<bool>(node_[key]);
+}
 
 YAML::Node YamlMap::Get(const std::string& key) {
   used_.insert(key);
@@ -270,8 +273,10 @@ void YamlMap::Finish() const {
       throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) + ": duplicate key");
     }
     if (used_.count(k) == 0) {
+      std::set<std::string> names = used_;
+      names.insert(asked_.begin(), asked_.end());
       std::string known;
-      for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+      for (const auto& u : names) known += (known.empty() ? "" : ", ") + u;
       throw InputError(file_ + ":" + Mark(kv.first) + KeyPath(k) +
                        ": unknown key (known keys: " + known + ")");
     }

@@ -73,6 +73,7 @@ class YamlMap {
   std::string file_;
   std::string path_;
   std::set<std::string> used_;
+  mutable std::set<std::string> asked_;  // keys looked up with Has(): known, for messages
 };
 
 // Resolves `relative` against the folder holding `file` (absolute paths are kept).

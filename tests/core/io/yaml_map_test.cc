@@ -35,6 +35,14 @@ TEST(YamlMap, UnknownKeyNamesFileLineAndKey) {
   EXPECT_THAT(ErrorOf([&] { m.Finish(); }), HasSubstr("test.yaml:2:1: mas: unknown key"));
 }
 
+TEST(YamlMap, UnknownKeyListsOptionalSectionsThatAreAbsent) {
+  YamlMap m = Parse("mass: 80\nthreshold: {a: 1}\n");
+  m.Number("mass");
+  EXPECT_FALSE(m.Has("thresholds"));  // an optional section, looked up but absent
+  EXPECT_THAT(ErrorOf([&] { m.Finish(); }),
+              HasSubstr("threshold: unknown key (known keys: mass, thresholds)"));
+}
+
 TEST(YamlMap, RejectsWrongTypeNegativeAndNonFinite) {
   YamlMap m = Parse("a: fast\nb: -1\nc: .inf\nd: .nan\nsub: {x: [1, 2, 3]}\n");
   EXPECT_THAT(ErrorOf([&] { m.Number("a"); }), HasSubstr("a: expected a finite number, got 'fast'"));
