@@ -66,6 +66,13 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
       m.NumberOr("unreliable_roughening", p.unreliable_roughening, Range::Between(0.0, 100.0));
   p.spread_candidates =
       static_cast<int>(m.IntegerOr("spread_candidates", p.spread_candidates, 1, 1000));
+  // A spread scores spread_candidates x global samples poses at once: bound the memory it takes.
+  constexpr long kMaxSpreadPoses = 2'000'000;
+  if (static_cast<long>(p.spread_candidates) * p.counts.global_samples > kMaxSpreadPoses) {
+    m.Fail("spread_candidates", "at most " + std::to_string(kMaxSpreadPoses) +
+                                    " poses per spread with samples.global = " +
+                                    std::to_string(p.counts.global_samples));
+  }
   p.augmented_alpha_slow =
       m.NumberOr("augmented_alpha_slow", p.augmented_alpha_slow, Range::Between(0.0, 1.0));
   p.augmented_alpha_fast =

@@ -2,6 +2,7 @@ dsloc_add_test(dsloc_scenarios_tests
   SOURCES
     expectations_test.cc
     kidnap_event_test.cc
+    localization_block_test.cc
     motion_script_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
