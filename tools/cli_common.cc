@@ -2,17 +2,28 @@
 // Source: dsloc CLI conventions.
 #include "tools/cli_common.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "core/io/input_error.h"
 
 namespace dsloc::cli {
 
+std::filesystem::path TempPathBeside(const std::filesystem::path& target) {
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp-dsloc-";
+  name += std::to_string(::getpid());
+  return target.parent_path() / name;
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.string() + ".tmp-dsloc";
+  const std::filesystem::path tmp = TempPathBeside(target);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write (folder missing or not writable)");

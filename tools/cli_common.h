@@ -2,6 +2,7 @@
 // Source: dsloc CLI conventions (exit 0 ok, 1 expectation failed, 2 bad input).
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace dsloc::cli {
@@ -12,6 +13,9 @@ inline constexpr int kExitBadInput = 2;
 
 // Writes `text` to `path` through a temporary file and a rename, so a failure never leaves a
 // half-written file in place of a good one. Throws InputError when the folder is not writable.
+// A hidden name beside `target`, unique per process, for writes that rename into place (two
+// processes writing the same target never share it).
+std::filesystem::path TempPathBeside(const std::filesystem::path& target);
 void WriteFileAtomically(const std::string& path, const std::string& text);
 std::string JsonString(const std::string& s);
 

@@ -30,7 +30,7 @@ std::string Fixed(double v, int digits) {
 // Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
 void SaveMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
   const fs::path target = fs::absolute(yaml_path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  const fs::path tmp = TempPathBeside(target);
   std::error_code ec;
   fs::create_directories(tmp, ec);
   if (ec) throw InputError(yaml_path + ": cannot write beside it: " + ec.message());
