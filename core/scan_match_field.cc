@@ -106,15 +106,4 @@ FieldMatch MatchOnField(const ReferenceField& field, const std::vector<Vec2>& po
   return m;
 }
 
-double InlierFraction(const ReferenceField& field, const std::vector<Vec2>& points,
-                      const Pose2& pose, double distance) {
-  if (points.empty()) return 0.0;
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  int inliers = 0;
-  for (const Vec2& pt : points) {
-    if (field.At(Transform(pose, c, s, pt)).distance < distance) ++inliers;
-  }
-  return static_cast<double>(inliers) / static_cast<double>(points.size());
-}
-
 }  // namespace dsloc

@@ -35,8 +35,4 @@ struct FieldMatch {
 FieldMatch MatchOnField(const ReferenceField& field, const std::vector<Vec2>& points,
                         const Pose2& predicted, const FieldMatchParams& params);
 
-// Fraction of points within `distance` of the reference when the sensor is at `pose`.
-double InlierFraction(const ReferenceField& field, const std::vector<Vec2>& points,
-                      const Pose2& pose, double distance);
-
 }  // namespace dsloc

@@ -2,6 +2,7 @@
 // Source: Lee & Chung (2006) Sec. II-C; RISF eq. (2)-(3), ASF eq. (4) through core/similarity.h.
 #include "core/scan_registration.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/himm.h"
@@ -149,16 +150,17 @@ RegistrationResult ScanRegistrar::RegisterOnField(const Pose2& predicted,
   }
   const FieldMatch m = MatchOnField(*field_, points, predicted, p_.field);
   out.candidates = m.candidates;
-  out.inlier_fraction = InlierFraction(*field_, points, m.pose, p_.inlier_distance);
-  // Overlap: end points that land in observed (free or occupied) cells of the window.
-  const double c = std::cos(m.pose.theta), s = std::sin(m.pose.theta);
-  int observed = 0;
+  // One pass at the matched pose: inliers lie within inlier_distance of the reference; the
+  // overlap counts end points that land in observed (free or occupied) cells of the window.
+  int inliers = 0, observed = 0;
   for (const Vec2& pt : points) {
-    const Vec2 q{m.pose.x + c * pt.x - s * pt.y, m.pose.y + s * pt.x + c * pt.y};
+    const Vec2 q = m.pose * pt;
+    inliers += field_->At(q).distance < p_.inlier_distance ? 1 : 0;
     observed += window_->AtOrUnknown(window_->WorldToCell(q)) != Cell::kUnknown ? 1 : 0;
   }
-  out.overlap_fraction =
-      points.empty() ? 0.0 : static_cast<double>(observed) / static_cast<double>(points.size());
+  const double n = static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  out.inlier_fraction = inliers / n;
+  out.overlap_fraction = observed / n;
   if (out.inlier_fraction >= p_.field_min_inliers) {
     out.pose = m.pose;
     out.registered = true;

@@ -3,8 +3,6 @@
 // Source: Lee & Chung (2006) Sec. II-C 1)-2) ("localization in reverse", s_t against s_1..s_t-1).
 #pragma once
 
-#include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>

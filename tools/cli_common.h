@@ -1,4 +1,4 @@
-// Shared pieces of the dsloc command-line program: exit codes, atomic file output, JSON text.
+// Shared pieces of the dsloc command-line program: exit codes, atomic files, JSON and numbers.
 // Source: dsloc CLI conventions (exit 0 ok, 1 expectation failed, 2 bad input).
 #pragma once
 
@@ -11,12 +11,14 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;
 
-// Writes `text` to `path` through a temporary file and a rename, so a failure never leaves a
-// half-written file in place of a good one. Throws InputError when the folder is not writable.
 // A hidden name beside `target`, unique per process, for writes that rename into place (two
 // processes writing the same target never share it).
 std::filesystem::path TempPathBeside(const std::filesystem::path& target);
+// Writes `text` to `path` through a temporary file and a rename, so a failure never leaves a
+// half-written file in place of a good one. Throws InputError when the folder is not writable.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 std::string JsonString(const std::string& s);
+// `v` with `digits` decimals ("%.*f"), for human and JSON output.
+std::string Fixed(double v, int digits = 2);
 
 }  // namespace dsloc::cli

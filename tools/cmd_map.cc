@@ -21,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 // Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
 void SaveMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
   const fs::path target = fs::absolute(yaml_path);

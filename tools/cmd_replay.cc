@@ -17,12 +17,6 @@
 namespace dsloc::cli {
 namespace {
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 struct ReplayOptions {
   std::string log, map, localization;
   std::uint64_t seed = 1;

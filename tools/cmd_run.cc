@@ -27,12 +27,6 @@ struct RunCliOptions {
   bool no_status_switching = false;
 };
 
-std::string Fixed(double v, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::vector<std::string> PaperSuite() {
   // scenarios/paper under the working directory (a checkout), else the one this was built from.
   std::filesystem::path dir = "scenarios/paper";

@@ -25,12 +25,6 @@ struct SimOptions {
   bool json = false;
 };
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 int RunSimCommand(const SimOptions& o) {
   SimScenario s = LoadSimScenario(o.scenario);
   if (o.seed) s.config.seed = *o.seed;

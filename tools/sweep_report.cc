@@ -7,14 +7,10 @@
 #include <cstdio>
 #include <map>
 
+#include "tools/cli_common.h"
+
 namespace dsloc::cli {
 namespace {
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 std::string Pad(const std::string& s, std::size_t w) {
   return s.size() >= w ? s : std::string(w - s.size(), ' ') + s;

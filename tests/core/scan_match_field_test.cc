@@ -64,12 +64,14 @@ TEST(MatchOnField, KeepsThePredictionAlongACorridor) {
 TEST(MatchOnField, GaussNewtonDoesNotLeaveTheCorrelativeBasin) {
   const OccupancyGrid room = Box(120, 80, true);
   const ReferenceField field(room, 0.5);
-  // A ring of 0.4 m readings (a person hugging the laser) next to the pillar: the points may
-  // be pulled towards it, but never beyond the correlative window plus one cell.
+  // A ring of 0.4 m readings (a person hugging the laser) 0.85 m from the pillar's face: at the
+  // edge of the correlative window the ring comes within Gauss-Newton's reach of the pillar,
+  // which would pull it on (0.47 m in the map builder case this guards); the result stays within
+  // the window plus one cell.
   std::vector<Vec2> ring;
   for (int i = 0; i < 90; ++i) ring.push_back({0.4 * std::cos(i * 0.07), 0.4 * std::sin(i * 0.07)});
   FieldMatchParams p;
-  const Pose2 predicted{2.1, 1.65, 0.0};
+  const Pose2 predicted{1.65, 1.65, 0.0};  // the pillar face 0.85 m away
   const FieldMatch m = MatchOnField(field, ring, predicted, p);
   const Pose2 moved = Between(predicted, m.pose);
   EXPECT_LE(std::abs(moved.x), p.search_xy + 0.05 + 1e-9);
