@@ -250,7 +250,10 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // (t3/t4, corruption ratio against the dead-reckoning pose, Sec. III-E). While the position
   // is unknown (P17) there is no dead-reckoning pose: the ratio is undefined (NaN). A random
   // sample as reference would call every scene dynamic and stop the global search for good.
-  const Observation full = MakeObservation(scan, params_.hough);
+  // The scan's Hough lines feed only the polygonal test and ASF, and both need a feature map:
+  // without one the (costly) transform is skipped.
+  Observation full{scan, FanOf(scan), {}};
+  if (features_) full.lines = ExtractScanLines(scan, params_.hough);
   const double res_deg = std::abs(scan.angle_increment) * 180.0 / std::numbers::pi;
   step.status.polygonal = IsPolygonal(features_.has_value(), full.lines, res_deg, params_.hough);
   FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
@@ -296,12 +299,17 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
 
   // Situation events after the update: v(s) (t5/t6, eq. (7)) and reliability at the best
   // sample (t7/t8, Sec. III-D).
+  // best_ref, best_informative: the reference ranges at step.best and the scan's informative
+  // beams against them, kept for the lost test below.
+  std::vector<double> best_ref;
+  LaserScan best_informative;
   auto measure_after_update = [&] {
     step.best = ModeEstimate(filter_.samples(), filter_.Best().pose);
     step.status.variance_m2 = SampleVariance(filter_.samples());
-    const std::vector<double> ref = ReferenceRanges(step.best, scan);
+    best_ref = ReferenceRanges(step.best, scan);
+    best_informative = InformativeBeams(scan, best_ref);
     step.status.reliability_percent =
-        ReliabilityPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+        ReliabilityPercent(best_informative, best_ref, th.range_error_fraction);
     step.status.global = step.status.variance_m2 > th.variance_m2;
     step.status.reliable = step.status.reliability_percent >= th.reliability_percent;
     FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
@@ -314,8 +322,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // is static or beams read through where the map has walls (people only shorten ranges): the
   // robot is lost (kidnapped, or converged on a look-alike place); spread the samples again so
   // the net returns to P6/P17.
-  const std::vector<double> ref = ReferenceRanges(step.best, scan);
-  step.long_percent = LongerPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+  step.long_percent = LongerPercent(best_informative, best_ref, th.range_error_fraction);
   const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
   const bool lost_now = net_.Has("P5") && net_.Has("P8") && (net_.Has("P3") || inconsistent);
   lost_count_ = lost_now ? lost_count_ + 1 : 0;
