@@ -9,25 +9,147 @@ namespace dsloc {
 MarchingRayCaster::MarchingRayCaster(const OccupancyGrid& grid)
     : resolution_(grid.resolution()), frame_(grid), field_(grid) {}
 
+std::optional<MarchingRayCaster::Ray> MarchingRayCaster::Clip(Vec2 o, Vec2 d,
+                                                              double max_cells) const {
+  const auto span = ClipRayToBox(o, d, max_cells, field_.width(), field_.height());
+  if (!span) return std::nullopt;
+  return Ray{static_cast<float>(o.x), static_cast<float>(o.y),      static_cast<float>(d.x),
+             static_cast<float>(d.y), static_cast<float>(span->t0), static_cast<float>(span->t1)};
+}
+
 double MarchingRayCaster::Range(Vec2 origin, double angle, double max_range) const {
-  const Vec2 o = frame_.ToCells(origin);
   const double a = frame_.ToLocalAngle(angle);
-  const float dx = static_cast<float>(std::cos(a)), dy = static_cast<float>(std::sin(a));
-  const auto span =
-      ClipRayToBox(o, {dx, dy}, max_range * frame_.inv_res(), field_.width(), field_.height());
-  if (!span) return kNoReturn;
-  const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y);
-  const float t_end = static_cast<float>(span->t1);
+  const auto ray =
+      Clip(frame_.ToCells(origin), {std::cos(a), std::sin(a)}, max_range * frame_.inv_res());
+  if (!ray) return kNoReturn;
   const int w = field_.width(), h = field_.height();
-  float t = static_cast<float>(span->t0);
-  while (t <= t_end) {
-    const int x = static_cast<int>(ox + t * dx), y = static_cast<int>(oy + t * dy);
+  for (float t = ray->t; t <= ray->t_end;) {
+    const int x = static_cast<int>(ray->ox + t * ray->dx);
+    const int y = static_cast<int>(ray->oy + t * ray->dy);
     if (x < 0 || y < 0 || x >= w || y >= h) break;
     const float d = field_.AtCells(x, y);
     if (d <= 0.0f) return static_cast<double>(t) * resolution_;
     t += std::max(d, 1.0f);
   }
   return kNoReturn;
+}
+
+std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& sensor_poses,
+                                                 const BeamFan& fan) const {
+  const std::size_t beams = static_cast<std::size_t>(std::max(fan.count, 0));
+  const std::size_t total = sensor_poses.size() * beams;
+  std::vector<double> out(total, kNoReturn);
+  if (total == 0) return out;
+  // Beam j points at heading + j * increment: unit vectors of j * increment, rotated per pose.
+  // The rotated direction differs from Range()'s cos/sin of the summed angle by under 1e-14 (a
+  // few roundings of angles below 16 rad and of values below 1), so the span it clips differs
+  // by under 1e-11 relative where both components exceed 1e-3. Range() keeps floats of the
+  // direction and of the span: where no float rounding boundary lies within the guards of those
+  // values, both round alike; otherwise (a few beams in 1000) the beam takes Range()'s cos/sin.
+  // So every range equals Range() bit for bit.
+  constexpr double kDirectionGuard = 1e-13, kSpanGuard = 1e-10, kMinComponent = 1e-3;
+  std::vector<Vec2> unit(beams);
+  for (std::size_t j = 0; j < beams; ++j) {
+    const double b = static_cast<double>(j) * fan.angle_increment;
+    unit[j] = {std::cos(b), std::sin(b)};
+  }
+  const double angle_bound = std::abs(fan.angle_min) + std::abs(frame_.ToLocalAngle(0.0)) +
+                             std::abs(static_cast<double>(beams) * fan.angle_increment);
+  const auto rounds_alike = [](double v, double guard) {
+    return static_cast<float>(v - guard) == static_cast<float>(v + guard);
+  };
+  const double max_cells = fan.max_range * frame_.inv_res();
+  const double grid_w = field_.width(), grid_h = field_.height();
+  // The ray from origin o (cells) along the rotated direction d, or nullopt when rounding could
+  // make it differ from Range()'s.
+  const auto rotated_ray = [&](Vec2 o, Vec2 d) -> std::optional<Ray> {
+    if (!(std::abs(d.x) >= kMinComponent && std::abs(d.y) >= kMinComponent)) return std::nullopt;
+    if (!rounds_alike(d.x, kDirectionGuard) || !rounds_alike(d.y, kDirectionGuard)) {
+      return std::nullopt;
+    }
+    const auto span = ClipRayToBox(o, d, max_cells, grid_w, grid_h);
+    if (!span || !(span->t1 - span->t0 > kSpanGuard * span->t1) ||
+        !rounds_alike(span->t0, kSpanGuard * span->t0) ||
+        !rounds_alike(span->t1, kSpanGuard * span->t1)) {
+      return std::nullopt;
+    }
+    return Ray{static_cast<float>(o.x), static_cast<float>(o.y),      static_cast<float>(d.x),
+               static_cast<float>(d.y), static_cast<float>(span->t0), static_cast<float>(span->t1)};
+  };
+  Vec2 o{}, rot{};      // origin (cells) and heading (cos, sin) of the current pose
+  bool rotate = false;  // the angles of this pose are small enough for the bound above
+  std::size_t beam = beams, next = 0;
+  // The next ray of the batch that meets the grid; false when none is left.
+  auto take = [&](Ray& ray, std::size_t& slot) {
+    for (; next < total; ++next, ++beam) {
+      const Pose2& p = sensor_poses[next / beams];
+      if (beam == beams) {
+        o = frame_.ToCells(p.Translation());
+        const double heading = frame_.ToLocalAngle(p.theta + fan.angle_min);
+        rot = {std::cos(heading), std::sin(heading)};
+        rotate = std::abs(p.theta) + angle_bound < 16.0;
+        beam = 0;
+      }
+      const Vec2 u = unit[beam];
+      std::optional<Ray> r;
+      if (rotate) r = rotated_ray(o, {rot.x * u.x - rot.y * u.y, rot.y * u.x + rot.x * u.y});
+      if (!r) {
+        const double a = frame_.ToLocalAngle(p.theta + fan.angle_min +
+                                             static_cast<double>(beam) * fan.angle_increment);
+        r = Clip(o, {std::cos(a), std::sin(a)}, max_cells);
+      }
+      if (r) {
+        ray = *r;
+        slot = next++;
+        ++beam;
+        return true;
+      }
+    }
+    return false;
+  };
+  // Lanes of independent rays stepped in turn: each step of one ray waits for its load, the
+  // others' steps fill that time. A lane whose ray ends takes the next ray of the batch.
+  constexpr int kLanes = 8;
+  Ray lane[kLanes];
+  std::size_t slot[kLanes];
+  int live = 0;
+  while (live < kLanes && take(lane[live], slot[live])) ++live;
+  const int w = field_.width(), h = field_.height();
+  const float* cells = field_.cells().data();
+  while (live > 0) {
+    for (int k = 0; k < live;) {
+      Ray& r = lane[k];
+      double result = kNoReturn;
+      bool done = !(r.t <= r.t_end);
+      if (!done) {
+        const int x = static_cast<int>(r.ox + r.t * r.dx);
+        const int y = static_cast<int>(r.oy + r.t * r.dy);
+        if (x < 0 || y < 0 || x >= w || y >= h) {
+          done = true;
+        } else {
+          const float d = cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(x)];
+          if (d <= 0.0f) {
+            done = true;
+            result = static_cast<double>(r.t) * resolution_;
+          } else {
+            r.t += std::max(d, 1.0f);
+          }
+        }
+      }
+      if (done) {
+        out[slot[k]] = result;
+        if (!take(r, slot[k])) {
+          --live;
+          lane[k] = lane[live];
+          slot[k] = slot[live];
+          continue;  // the moved lane has not stepped in this round yet
+        }
+      }
+      ++k;
+    }
+  }
+  return out;
 }
 
 }  // namespace dsloc

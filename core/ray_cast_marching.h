@@ -2,6 +2,8 @@
 // Source: range_libc "RM" (Walsh & Karaman, "CDDT: Fast Approximate 2D Ray Casting", ICRA 2018).
 #pragma once
 
+#include <optional>
+
 #include "core/distance_field.h"
 #include "core/ray_caster.h"
 
@@ -12,14 +14,28 @@ namespace dsloc {
 // centres, so the march can overshoot a wall by up to about one cell and can jump a corner in
 // grazing rays; measured against ExactRayCaster in tests/core/ray_cast_marching_test.cc and
 // tools/bench/core_ray_cast_bench.cc (p99 about one cell).
+// The ray is clipped to the grid with the double direction and marched with its float rounding.
+// ScanBatch rotates per-beam unit vectors by one cos/sin per pose (angle sum) instead of one per
+// beam and marches several rays in turn so that their dependent steps overlap; its ranges equal
+// Range() bit for bit (a beam whose rounding is in doubt takes Range()'s cos/sin).
 class MarchingRayCaster final : public RayCaster {
  public:
   explicit MarchingRayCaster(const OccupancyGrid& grid);
   std::string_view name() const override { return "marching"; }
   double Range(Vec2 origin, double angle, double max_range) const override;
+  std::vector<double> ScanBatch(const std::vector<Pose2>& sensor_poses,
+                                const BeamFan& fan) const override;
   std::size_t MemoryBytes() const override { return field_.cells().size() * sizeof(float); }
 
  private:
+  // One ray clipped to the grid, in float cell units: t runs from its start to t_end.
+  struct Ray {
+    float ox, oy, dx, dy, t, t_end;
+  };
+  // The ray from o_cells along the unit vector d, clipped in double precision, then rounded to
+  // float for the march; nullopt when it misses the grid within max_cells.
+  std::optional<Ray> Clip(Vec2 o_cells, Vec2 d, double max_cells) const;
+
   double resolution_;
   GridFrame frame_;
   DistanceField field_;

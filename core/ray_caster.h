@@ -38,27 +38,25 @@ class RayCaster {
   virtual std::size_t MemoryBytes() const = 0;
 
   // Every beam of `fan` from every pose: entry i * fan.count + j is beam j of pose i. Methods may
-  // reorder the work for cache locality; results equal Range() of each beam.
+  // reorder the work for cache locality; results equal Range() of each beam, up to the rounding
+  // of the beam direction where a method says so.
   virtual std::vector<double> ScanBatch(const std::vector<Pose2>& sensor_poses,
                                         const BeamFan& fan) const {
-    std::vector<double> out;
-    out.reserve(sensor_poses.size() * static_cast<std::size_t>(std::max(fan.count, 0)));
-    for (const Pose2& p : sensor_poses) {
-      const std::vector<double> one = Scan(p, fan);
-      out.insert(out.end(), one.begin(), one.end());
+    const std::size_t beams = static_cast<std::size_t>(std::max(fan.count, 0));
+    std::vector<double> out(sensor_poses.size() * beams);
+    for (std::size_t i = 0; i < sensor_poses.size(); ++i) {
+      const Pose2& p = sensor_poses[i];
+      for (std::size_t j = 0; j < beams; ++j) {
+        const double a = p.theta + fan.angle_min + static_cast<double>(j) * fan.angle_increment;
+        out[i * beams + j] = Range(p.Translation(), a, fan.max_range);
+      }
     }
     return out;
   }
 
-  // All beams of `fan` from `sensor_pose` (map frame).
+  // All beams of `fan` from `sensor_pose` (map frame): ScanBatch of the one pose.
   std::vector<double> Scan(const Pose2& sensor_pose, const BeamFan& fan) const {
-    std::vector<double> out(static_cast<std::size_t>(std::max(fan.count, 0)));
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const double a =
-          sensor_pose.theta + fan.angle_min + static_cast<double>(i) * fan.angle_increment;
-      out[i] = Range(sensor_pose.Translation(), a, fan.max_range);
-    }
-    return out;
+    return ScanBatch({sensor_pose}, fan);
   }
 };
 

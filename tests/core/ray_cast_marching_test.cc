@@ -32,5 +32,31 @@ TEST(MarchingRayCaster, ErrorAgainstExactOnRandomHallPoses) {
   EXPECT_LE(s.p99, 0.15) << "mean " << s.mean << " max " << s.max;
 }
 
+// ScanBatch rotates precomputed beam directions instead of one cos/sin per beam and marches rays
+// interleaved; every range still equals Range() of the beam bit for bit.
+TEST(MarchingRayCaster, ScanBatchEqualsRangeOfEveryBeam) {
+  const OccupancyGrid g = SyntheticHall();
+  const MarchingRayCaster c(g);
+  std::vector<Pose2> poses = RandomFreePoses(g, 300, 5);
+  poses.push_back({-2.0, 3.0, 0.3});  // outside the grid, looking in
+  poses.push_back({3.0, -1.0, 2.0});  // outside, looking away
+  BeamFan fan = PaperFan();
+  fan.max_range = 6.0;  // many beams without a hit
+  const std::vector<double> batch = c.ScanBatch(poses, fan);
+  ASSERT_EQ(batch.size(), poses.size() * static_cast<std::size_t>(fan.count));
+  int mismatches = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    for (int j = 0; j < fan.count; ++j) {
+      const double a =
+          poses[i].theta + fan.angle_min + static_cast<double>(j) * fan.angle_increment;
+      const double r = c.Range(poses[i].Translation(), a, fan.max_range);
+      const double b = batch[i * static_cast<std::size_t>(fan.count) + static_cast<std::size_t>(j)];
+      if (!(r == b)) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(c.Scan(poses[0], fan), std::vector<double>(batch.begin(), batch.begin() + fan.count));
+}
+
 }  // namespace
 }  // namespace dsloc
