@@ -2,6 +2,8 @@
 // Source: range_libc RayMarching::calc_range (Walsh & Karaman 2018), re-derived here.
 #include "core/ray_cast_marching.h"
 
+#include <algorithm>
+
 #include "core/laser_scan.h"
 
 namespace dsloc {
@@ -60,55 +62,59 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
   };
   const double max_cells = fan.max_range * frame_.inv_res();
   const double grid_w = field_.width(), grid_h = field_.height();
-  // The ray from origin o (cells) along the rotated direction d, or nullopt when rounding could
-  // make it differ from Range()'s.
-  const auto rotated_ray = [&](Vec2 o, Vec2 d) -> std::optional<Ray> {
-    if (!(std::abs(d.x) >= kMinComponent && std::abs(d.y) >= kMinComponent)) return std::nullopt;
-    if (!rounds_alike(d.x, kDirectionGuard) || !rounds_alike(d.y, kDirectionGuard)) {
-      return std::nullopt;
-    }
-    const auto span = ClipRayToBox(o, d, max_cells, grid_w, grid_h);
-    if (!span || !(span->t1 - span->t0 > kSpanGuard * span->t1) ||
-        !rounds_alike(span->t0, kSpanGuard * span->t0) ||
-        !rounds_alike(span->t1, kSpanGuard * span->t1)) {
-      return std::nullopt;
-    }
-    return Ray{static_cast<float>(o.x), static_cast<float>(o.y),      static_cast<float>(d.x),
-               static_cast<float>(d.y), static_cast<float>(span->t0), static_cast<float>(span->t1)};
+  // The span of ray o + t d in the grid as ClipRayToBox gives it (both components nonzero),
+  // with two reciprocals instead of four divisions: within a few ulp, inside the span guard.
+  const auto rotated_span = [&](Vec2 o, Vec2 d, RaySpan& span) {
+    const double ix = 1.0 / d.x, iy = 1.0 / d.y;
+    const double xa = -o.x * ix, xb = (grid_w - o.x) * ix;
+    const double ya = -o.y * iy, yb = (grid_h - o.y) * iy;
+    span.t0 = std::max({0.0, std::min(xa, xb), std::min(ya, yb)});
+    span.t1 = std::min({max_cells, std::max(xa, xb), std::max(ya, yb)});
+    return span.t1 - span.t0 > kSpanGuard * span.t1 &&
+           rounds_alike(span.t0, kSpanGuard * span.t0) &&
+           rounds_alike(span.t1, kSpanGuard * span.t1);
   };
-  Vec2 o{}, rot{};      // origin (cells) and heading (cos, sin) of the current pose
-  bool rotate = false;  // the angles of this pose are small enough for the bound above
-  std::size_t beam = beams, next = 0;
-  // The next ray of the batch that meets the grid; false when none is left.
-  auto take = [&](Ray& ray, std::size_t& slot) {
-    for (; next < total; ++next, ++beam) {
-      const Pose2& p = sensor_poses[next / beams];
-      if (beam == beams) {
-        o = frame_.ToCells(p.Translation());
-        const double heading = frame_.ToLocalAngle(p.theta + fan.angle_min);
-        rot = {std::cos(heading), std::sin(heading)};
-        rotate = std::abs(p.theta) + angle_bound < 16.0;
-        beam = 0;
-      }
-      const Vec2 u = unit[beam];
+  // Every ray of the batch that meets the grid, with its entry in `out`.
+  std::vector<Ray> rays;
+  std::vector<std::size_t> slots;
+  rays.reserve(total);
+  slots.reserve(total);
+  for (std::size_t i = 0; i < sensor_poses.size(); ++i) {
+    const Pose2& p = sensor_poses[i];
+    const Vec2 o = frame_.ToCells(p.Translation());
+    const double heading = frame_.ToLocalAngle(p.theta + fan.angle_min);
+    const Vec2 rot{std::cos(heading), std::sin(heading)};
+    const bool rotate = std::abs(p.theta) + angle_bound < 16.0;
+    for (std::size_t j = 0; j < beams; ++j) {
+      const Vec2 d{rot.x * unit[j].x - rot.y * unit[j].y, rot.y * unit[j].x + rot.x * unit[j].y};
+      RaySpan span;
       std::optional<Ray> r;
-      if (rotate) r = rotated_ray(o, {rot.x * u.x - rot.y * u.y, rot.y * u.x + rot.x * u.y});
-      if (!r) {
+      if (rotate && std::abs(d.x) >= kMinComponent && std::abs(d.y) >= kMinComponent &&
+          rounds_alike(d.x, kDirectionGuard) && rounds_alike(d.y, kDirectionGuard) &&
+          rotated_span(o, d, span)) {
+        r = Ray{static_cast<float>(o.x), static_cast<float>(o.y),     static_cast<float>(d.x),
+                static_cast<float>(d.y), static_cast<float>(span.t0), static_cast<float>(span.t1)};
+      } else {
         const double a = frame_.ToLocalAngle(p.theta + fan.angle_min +
-                                             static_cast<double>(beam) * fan.angle_increment);
+                                             static_cast<double>(j) * fan.angle_increment);
         r = Clip(o, {std::cos(a), std::sin(a)}, max_cells);
       }
       if (r) {
-        ray = *r;
-        slot = next++;
-        ++beam;
-        return true;
+        rays.push_back(*r);
+        slots.push_back(i * beams + j);
       }
     }
-    return false;
-  };
+  }
   // Lanes of independent rays stepped in turn: each step of one ray waits for its load, the
   // others' steps fill that time. A lane whose ray ends takes the next ray of the batch.
+  std::size_t next = 0;
+  auto take = [&](Ray& ray, std::size_t& slot) {
+    if (next == rays.size()) return false;
+    ray = rays[next];
+    slot = slots[next];
+    ++next;
+    return true;
+  };
   constexpr int kLanes = 8;
   Ray lane[kLanes];
   std::size_t slot[kLanes];
