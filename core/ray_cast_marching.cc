@@ -115,7 +115,7 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
     ++next;
     return true;
   };
-  constexpr int kLanes = 8;
+  constexpr int kLanes = 16;
   Ray lane[kLanes];
   std::size_t slot[kLanes];
   int live = 0;
