@@ -28,6 +28,8 @@ GridPlanner::GridPlanner(const OccupancyGrid& map, const PlannerParams& params)
           dist.at<float>(y, x) * static_cast<float>(map.resolution());
     }
   }
+  cell_cost_.resize(clearance_.size());
+  for (std::size_t i = 0; i < clearance_.size(); ++i) cell_cost_[i] = CellCost(static_cast<int>(i));
 }
 
 double GridPlanner::Clearance(Vec2 p) const {
@@ -60,21 +62,21 @@ bool GridPlanner::LineOfSight(Vec2 a, Vec2 b) const {
 std::vector<Vec2> GridPlanner::Plan(Vec2 start, Vec2 goal) const {
   const CellIndex s = map_.WorldToCell(start), g = map_.WorldToCell(goal);
   if (!map_.Contains(s) || !map_.Contains(g) || !Traversable(goal)) return {};
-  const int w = map_.width();
-  const int n = w * map_.height();
+  const int w = map_.width(), h = map_.height();
+  const int n = w * h;
   const int si = s.y * w + s.x, gi = g.y * w + g.x;
   std::vector<double> cost(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   std::vector<int> parent(static_cast<std::size_t>(n), -1);
   std::vector<char> closed(static_cast<std::size_t>(n), 0);
-  auto heuristic = [&](int i) {
-    const double dx = std::abs(i % w - g.x), dy = std::abs(i / w - g.y);
+  auto heuristic = [&](int x, int y) {
+    const double dx = std::abs(x - g.x), dy = std::abs(y - g.y);
     return (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
   // (f, g, index): ties broken by the smaller index, so the path never depends on heap internals.
   using Entry = std::tuple<double, double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   cost[static_cast<std::size_t>(si)] = 0.0;
-  open.emplace(heuristic(si), 0.0, si);
+  open.emplace(heuristic(s.x, s.y), 0.0, si);
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
@@ -86,10 +88,10 @@ std::vector<Vec2> GridPlanner::Plan(Vec2 start, Vec2 goal) const {
     const int x = i % w, y = i / w;
     for (int k = 0; k < 8; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
-      if (!map_.Contains({nx, ny})) continue;
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       const int j = ny * w + nx;
       if (closed[static_cast<std::size_t>(j)]) continue;
-      double c = CellCost(j);
+      double c = cell_cost_[static_cast<std::size_t>(j)];
       // Leaving an inflated start: allowed at a high price, never re-entering obstacles.
       if (!std::isfinite(c)) {
         if (map_.At({nx, ny}) != Cell::kFree) continue;
@@ -104,7 +106,7 @@ std::vector<Vec2> GridPlanner::Plan(Vec2 start, Vec2 goal) const {
       if (ng < cost[static_cast<std::size_t>(j)]) {
         cost[static_cast<std::size_t>(j)] = ng;
         parent[static_cast<std::size_t>(j)] = i;
-        open.emplace(ng + heuristic(j), ng, j);
+        open.emplace(ng + heuristic(nx, ny), ng, j);
       }
     }
   }

@@ -33,7 +33,8 @@ class GridPlanner {
 
   OccupancyGrid map_;
   PlannerParams params_;
-  std::vector<float> clearance_;  // metres, per cell
+  std::vector<float> clearance_;   // metres, per cell
+  std::vector<double> cell_cost_;  // CellCost of every cell
 };
 
 }  // namespace dsloc
