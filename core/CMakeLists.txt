@@ -19,6 +19,7 @@ target_sources(dsloc_core PRIVATE
   reference_field.cc
   resampling.cc
   sample_init.cc
+  sample_mode.cc
   scan_lines.cc
   scan_match_field.cc
   scan_registration.cc

@@ -10,6 +10,7 @@
 #include "core/petri/localization_net.h"
 #include "core/resampling.h"
 #include "core/sample_init.h"
+#include "core/sample_mode.h"
 
 namespace dsloc {
 namespace {
@@ -129,6 +130,7 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
     filter_.SetSamples(InitGaussian(*initial_pose, params.initial_sd_xy, params.initial_sd_theta,
                                     params.counts.local_samples, init_rng_));
     dead_reckoning_ = initial_pose;
+    best_ = initial_pose;
     net_.HandleEvent(net_event::kInitialPose);
   } else {
     filter_.SetSamples(InitUniformFree(map_, params.counts.global_samples, init_rng_));
@@ -165,6 +167,10 @@ bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Sim
   std::vector<double> combined(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) combined[i] = samples[i].weight * scores[i];
   const NormalizedWeights w = Normalize(combined);
+  if (!w.degenerate && !samples.empty()) {
+    const auto top = std::max_element(w.weights.begin(), w.weights.end());  // first on ties
+    best_ = samples[static_cast<std::size_t>(top - w.weights.begin())].pose;
+  }
   double mean_score = 0.0;
   for (double v : scores) mean_score += std::isfinite(v) && v > 0.0 ? v : 0.0;
   mean_score /= std::max<std::size_t>(1, scores.size());
@@ -230,6 +236,7 @@ SampleSet DiscreteStatusLocalizer::Spread(int n, const Observation& obs) {
 
 void DiscreteStatusLocalizer::Respread(const Observation& obs) {
   filter_.SetSamples(Spread(params_.counts.global_samples, obs));
+  best_.reset();
   w_slow_ = w_fast_ = 0.0;
   lost_count_ = 0;
   stalled_count_ = 0;
@@ -242,7 +249,9 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // Prediction: move every sample (and the dead-reckoning pose) by the odometry increment.
   if (last_odometry_) {
     filter_.Predict(*last_odometry_, odometry, params_.motion, motion_rng_);
-    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * Between(*last_odometry_, odometry);
+    const Pose2 increment = Between(*last_odometry_, odometry);
+    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * increment;
+    if (best_) best_ = *best_ * increment;
   }
   last_odometry_ = odometry;
 
@@ -284,6 +293,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       // The first update of a global start: the uniform samples are drawn again from the
       // larger, scan-weighed pool (see Spread).
       filter_.SetSamples(Spread(static_cast<int>(filter_.samples().size()), obs));
+      best_.reset();
       spread_pending_ = false;
     } else {
       step.degenerate = WeighAndResample(obs, sim);
@@ -297,7 +307,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // Situation events after the update: v(s) (t5/t6, eq. (7)) and reliability at the best
   // sample (t7/t8, Sec. III-D).
   auto measure_after_update = [&] {
-    step.best = ModeEstimate(filter_.samples(), filter_.Best().pose);
+    // Equal weights (a fresh spread) carry the probability in the samples' density alone.
+    step.best = ModeEstimate(filter_.samples(), best_ ? *best_ : ModeSample(filter_.samples()));
     step.status.variance_m2 = SampleVariance(filter_.samples());
     const std::vector<double> ref = ReferenceRanges(step.best, scan);
     step.status.reliability_percent =
@@ -317,7 +328,10 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   const std::vector<double> ref = ReferenceRanges(step.best, scan);
   step.long_percent = LongerPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
   const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
-  const bool lost_now = net_.Has("P5") && net_.Has("P8") && (net_.Has("P3") || inconsistent);
+  const bool very_inconsistent = step.long_percent > 2.0 * params_.inconsistent_long_percent;
+  const bool lost_now =
+      net_.Has("P5") &&
+      (very_inconsistent || (net_.Has("P8") && (net_.Has("P3") || inconsistent)));
   lost_count_ = lost_now ? lost_count_ + 1 : 0;
   // Skipping (P11) keeps the marking as it is: a wrong estimate that makes a static scene look
   // dynamic (most beams shorter than it predicts, as with people) would never be corrected. A

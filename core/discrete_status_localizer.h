@@ -80,6 +80,9 @@ class DiscreteStatusLocalizer {
   Rng init_rng_;
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
+  // The paper's estimate: the highest-weight sample at the last weighting (resampling then makes
+  // every weight equal), moved by the odometry since, as dead reckoning is; none after a spread.
+  std::optional<Pose2> best_;
   int lost_count_ = 0;
   int stalled_count_ = 0;               // consecutive scans in P5, P8 and P11
   bool spread_pending_ = false;         // a global start whose first update draws from the scan

@@ -12,6 +12,7 @@ dsloc_add_test(dsloc_core_tests
     ray_cast_range_image_test.cc
     ray_cast_strip_table_test.cc
     resampling_test.cc
+    sample_mode_test.cc
     similarity_test.cc
     status_measures_test.cc
   LIBS dsloc_core)
