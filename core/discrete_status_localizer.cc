@@ -335,7 +335,9 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // the net returns to P6/P17.
   step.long_percent = LongerPercent(best_informative, best_ref, th.range_error_fraction);
   const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
-  const bool very_inconsistent = step.long_percent > 2.0 * params_.inconsistent_long_percent;
+  // Unreliable (P8) and static or inconsistent, or so inconsistent that reliability does not
+  // matter: a look-alike place (often the 180-degree twin) explains most beams but lengthens some.
+  const bool very_inconsistent = step.long_percent > params_.lost_long_percent;
   const bool lost_now =
       net_.Has("P5") &&
       (very_inconsistent || (net_.Has("P8") && (net_.Has("P3") || inconsistent)));

@@ -27,9 +27,10 @@ struct LocalizerParams {
   // comparison, Fig. 8 dotted line); the net still runs for the record.
   bool status_switching = true;
   // Beyond the paper: after this many consecutive scans that are local (P5) and unreliable (P8)
-  // with inconsistent long readings (see above), or local, static (P3) and unreliable, the robot
-  // is taken to be lost (kidnapped, or converged to a look-alike place) and the samples are
-  // spread uniformly again; 0 disables it.
+  // with inconsistent long readings (see below), or local, static (P3) and unreliable, or local
+  // with more than lost_long_percent longer beams whatever the reliability, the robot is taken to
+  // be lost (kidnapped, or converged to a look-alike place) and the samples are spread again;
+  // 0 disables it.
   int lost_after_updates = 15;
   // Beyond the paper: after this many consecutive scans local (P5), unreliable (P8) and skipping
   // the update (P11, a "dynamic" scene), the robot is taken to be lost too: a wrong estimate makes
@@ -48,6 +49,11 @@ struct LocalizerParams {
   // range-error fraction LONGER than the reference cannot come from people; when this percentage
   // of them is exceeded while tracking, the estimate is counted as inconsistent (lost detector).
   double inconsistent_long_percent = 10.0;
+  // Beyond the paper: above this percentage of longer beams the estimate counts as lost while
+  // tracking even when it is reliable (P7): a look-alike place can explain most beams, but people
+  // never lengthen one. Measured on fig6 traces: 4.5 % median, 14.5 % p99 while within 0.3 m of
+  // the true pose; 17 % median at a wrong place.
+  double lost_long_percent = 20.0;
   // Beyond the paper: Augmented MCL (Thrun et al., PR Table 8.3, as AMCL's recovery_alpha_*).
   // Short- and long-term averages of the mean sample score; at each resampling a fraction
   // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a

@@ -88,6 +88,8 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
       m.NumberOr("resample_ess_fraction", p.resample_ess_fraction, Range::Between(0.0, 1.0));
   p.inconsistent_long_percent =
       m.NumberOr("inconsistent_long_percent", p.inconsistent_long_percent, Range::Between(0, 100));
+  p.lost_long_percent =
+      m.NumberOr("lost_long_percent", p.lost_long_percent, Range::Between(0, 100));
   if (m.Has("risf_floor"))
     p.similarity.risf.floor = m.Number("risf_floor", Range::Positive());
   else
