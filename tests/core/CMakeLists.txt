@@ -28,3 +28,7 @@ dsloc_add_test(dsloc_map_building_tests
     reference_field_test.cc
     scan_match_field_test.cc
   LIBS dsloc_core)
+# The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
+dsloc_add_test(dsloc_localizer_tests
+  SOURCES discrete_status_localizer_test.cc
+  LIBS dsloc_core dsloc_core_io)
