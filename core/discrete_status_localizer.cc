@@ -11,6 +11,7 @@
 #include "core/resampling.h"
 #include "core/sample_init.h"
 #include "core/sample_mode.h"
+#include "core/status_measures.h"
 
 namespace dsloc {
 namespace {
@@ -32,53 +33,7 @@ BeamFan FanOf(const LaserScan& scan) {
           scan.range_max};
 }
 
-// The scan with every beam blanked (NaN: not a sensor element) where neither the reading nor the
-// reference has a return within range_max: such a pair agrees whatever the pose, so it says
-// nothing about reliability or corruption.
-LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref) {
-  LaserScan out = scan;
-  for (std::size_t j = 0; j < out.ranges.size() && j < ref.size(); ++j) {
-    const bool no_reading = !std::isfinite(out.ranges[j]) || out.ranges[j] > out.range_max;
-    const bool no_reference = !std::isfinite(ref[j]) || ref[j] > out.range_max;
-    if (no_reading && no_reference && !std::isnan(out.ranges[j])) {
-      out.ranges[j] = std::numeric_limits<double>::quiet_NaN();
-    }
-  }
-  return out;
-}
-
-// The estimate (Sec. III-D: "taken by the sample with the highest probability"), refined as the
-// weighted mean of the samples within 0.5 m and 0.35 rad of that sample: still the mode of the
-// distribution, without the jitter of one sample's pose.
-Pose2 ModeEstimate(const SampleSet& samples, const Pose2& best) {
-  double w = 0.0, x = 0.0, y = 0.0, c = 0.0, s = 0.0;
-  for (const Sample& q : samples) {
-    if (Distance(q.pose, best) > 0.5 || AngleDistance(q.pose.theta, best.theta) > 0.35) continue;
-    w += q.weight;
-    x += q.weight * q.pose.x;
-    y += q.weight * q.pose.y;
-    c += q.weight * std::cos(q.pose.theta);
-    s += q.weight * std::sin(q.pose.theta);
-  }
-  if (!(w > 0.0)) return best;
-  return {x / w, y / w, std::atan2(s, c)};
-}
-
 }  // namespace
-
-double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
-  int usable = 0, longer = 0;
-  for (std::size_t j = 0; j < scan.ranges.size() && j < ref.size(); ++j) {
-    const double r = scan.ranges[j];
-    if (std::isnan(r) || (std::isfinite(r) && r < scan.range_min)) continue;
-    const double measured = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
-    const double expected =
-        std::isfinite(ref[j]) ? std::min(ref[j], scan.range_max) : scan.range_max;
-    ++usable;
-    if (measured > expected * (1.0 + fraction)) ++longer;
-  }
-  return usable > 0 ? 100.0 * longer / usable : 0.0;
-}
 
 const char* ToString(SensorUpdate u) {
   switch (u) {
@@ -339,8 +294,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // matter: a look-alike place (often the 180-degree twin) explains most beams but lengthens some.
   const bool very_inconsistent = step.long_percent > params_.lost_long_percent;
   const bool lost_now =
-      net_.Has("P5") &&
-      (very_inconsistent || (net_.Has("P8") && (net_.Has("P3") || inconsistent)));
+      net_.Has("P5") && (very_inconsistent || (net_.Has("P8") && (net_.Has("P3") || inconsistent)));
   lost_count_ = lost_now ? lost_count_ + 1 : 0;
   // Skipping (P11) keeps the marking as it is: a wrong estimate that makes a static scene look
   // dynamic (most beams shorter than it predicts, as with people) would never be corrected. A

@@ -36,10 +36,6 @@ struct LocalizerStep {
   double long_percent = 0.0;  // beams reading > 10 % longer than the best sample predicts
 };
 
-// Percent of the usable beams that read more than `fraction` longer than the reference (no
-// return compared as range_max). Unmodelled obstacles cannot cause these.
-double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction);
-
 class DiscreteStatusLocalizer {
  public:
   // `net`/`initial` is the localization net (core/io LoadLocalizationNet() gives the built-in

@@ -1,4 +1,4 @@
-// Mode of a weighted sample set by pose-cell weight sums.
+// The estimate of a weighted sample set: mode by pose-cell weight sums, mean near a sample.
 // Source: Lee & Chung (2006) Sec. III-D; ordered binning for determinism.
 #include "core/sample_mode.h"
 
@@ -30,6 +30,20 @@ Pose2 ModeSample(const SampleSet& samples, double cell_xy, double cell_theta) {
     if (top == nullptr || b.weight > top->weight) top = &b;
   }
   return samples[top->best].pose;
+}
+
+Pose2 ModeEstimate(const SampleSet& samples, const Pose2& best) {
+  double w = 0.0, x = 0.0, y = 0.0, c = 0.0, s = 0.0;
+  for (const Sample& q : samples) {
+    if (Distance(q.pose, best) > 0.5 || AngleDistance(q.pose.theta, best.theta) > 0.35) continue;
+    w += q.weight;
+    x += q.weight * q.pose.x;
+    y += q.weight * q.pose.y;
+    c += q.weight * std::cos(q.pose.theta);
+    s += q.weight * std::sin(q.pose.theta);
+  }
+  if (!(w > 0.0)) return best;
+  return {x / w, y / w, std::atan2(s, c)};
 }
 
 }  // namespace dsloc

@@ -2,7 +2,9 @@
 // Source: Lee & Chung (2006) Sec. III-B..E, eq. (5)-(7).
 #include "core/status_measures.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dsloc {
 namespace {
@@ -83,6 +85,32 @@ std::optional<double> RelativeRangeError(const LaserScan& scan, const std::vecto
   const double zz = no_return ? scan.range_max : z;
   const double rr = std::min(ref[j], scan.range_max);
   return std::abs(zz - rr) / std::max(rr, 1e-9);
+}
+
+LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref) {
+  LaserScan out = scan;
+  for (std::size_t j = 0; j < out.ranges.size() && j < ref.size(); ++j) {
+    const bool no_reading = !std::isfinite(out.ranges[j]) || out.ranges[j] > out.range_max;
+    const bool no_reference = !std::isfinite(ref[j]) || ref[j] > out.range_max;
+    if (no_reading && no_reference && !std::isnan(out.ranges[j])) {
+      out.ranges[j] = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return out;
+}
+
+double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
+  int usable = 0, longer = 0;
+  for (std::size_t j = 0; j < scan.ranges.size() && j < ref.size(); ++j) {
+    const double r = scan.ranges[j];
+    if (std::isnan(r) || (std::isfinite(r) && r < scan.range_min)) continue;
+    const double measured = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
+    const double expected =
+        std::isfinite(ref[j]) ? std::min(ref[j], scan.range_max) : scan.range_max;
+    ++usable;
+    if (measured > expected * (1.0 + fraction)) ++longer;
+  }
+  return usable > 0 ? 100.0 * longer / usable : 0.0;
 }
 
 }  // namespace dsloc

@@ -51,4 +51,13 @@ struct StatusReport {
 StatusReport EvaluateStatus(double variance_m2, double reliability_percent,
                             double corruption_percent, bool polygonal, const StatusThresholds& t);
 
+// The scan with every beam blanked (NaN: not a sensor element) where neither the reading nor the
+// reference has a return within range_max: such a pair agrees whatever the pose, so it says
+// nothing about reliability or corruption.
+LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref);
+
+// Percent of the usable beams that read more than `fraction` longer than the reference (no
+// return compared as range_max). Unmodelled obstacles cannot cause these (dsloc's lost test).
+double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction);
+
 }  // namespace dsloc

@@ -34,5 +34,13 @@ TEST(ModeSample, WithinTheWinningCellTheHeaviestSample) {
   EXPECT_EQ(ModeSample(s), s[3].pose);
 }
 
+TEST(ModeEstimate, WeightedMeanOfTheSamplesNearTheBestOne) {
+  // Two samples near the best pose (weights 3 and 1) and a far one that must not pull the mean.
+  const SampleSet s = {{{1.0, 1.0, 0.1}, 0.3}, {{1.4, 1.0, 0.1}, 0.1}, {{5.0, 5.0, 0.1}, 0.6}};
+  EXPECT_THAT(ModeEstimate(s, {1.0, 1.0, 0.1}), PoseNear(Pose2{1.1, 1.0, 0.1}, 1e-9, 1e-9));
+  // No sample within 0.5 m / 0.35 rad: the best pose itself.
+  EXPECT_THAT(ModeEstimate(s, {1.0, 1.0, 2.0}), PoseNear(Pose2{1.0, 1.0, 2.0}, 1e-12, 1e-12));
+}
+
 }  // namespace
 }  // namespace dsloc

@@ -1,6 +1,10 @@
+// Tests of the status measures: v(s), reliability, corruption, the polygonal test, longer beams.
+// Source: core/status_measures.h; scans built inline.
 #include "core/status_measures.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dsloc {
 namespace {
@@ -39,6 +43,27 @@ TEST(CorruptionPercent, NoReturnAndInvalidBeams) {
   EXPECT_DOUBLE_EQ(CorruptionPercent(s, ref, 0.10), 50.0);
   EXPECT_DOUBLE_EQ(ReliabilityPercent(s, ref, 0.10), 50.0);
   EXPECT_DOUBLE_EQ(CorruptionPercent(ScanOf({}), {}, 0.10), 0.0);
+}
+
+TEST(LongerPercent, OnlyBeamsReadingLongerThanTheReferenceCount) {
+  const std::vector<double> ref = {5.0, 5.0, 5.0, 5.0, 2.0, 5.0};
+  // beam 0: a person in front (shorter, not counted); 1: 8 % longer (within 10 %); 2: 20 % longer;
+  // 3: no return where a wall is (counts as range_max: longer); 4: NaN (not usable);
+  // 5: below range_min (not usable).
+  const LaserScan s = ScanOf({1.0, 5.4, 6.0, kNoReturn, std::nan(""), 0.05});
+  EXPECT_DOUBLE_EQ(LongerPercent(s, ref, 0.10), 50.0);
+  EXPECT_DOUBLE_EQ(LongerPercent(ScanOf({}), {}, 0.10), 0.0);
+}
+
+TEST(InformativeBeams, BlanksOnlyPairsWithNeitherReadingNorReference) {
+  const std::vector<double> ref = {kNoReturn, kNoReturn, 5.0, 30.0};
+  const LaserScan s = ScanOf({kNoReturn, 4.0, kNoReturn, 26.0});
+  const LaserScan out = InformativeBeams(s, ref);
+  ASSERT_EQ(out.ranges.size(), 4u);
+  EXPECT_TRUE(std::isnan(out.ranges[0]));  // no return, nothing expected: says nothing
+  EXPECT_EQ(out.ranges[1], 4.0);
+  EXPECT_EQ(out.ranges[2], kNoReturn);     // a wall was expected: informative
+  EXPECT_TRUE(std::isnan(out.ranges[3]));  // both beyond range_max (25 m)
 }
 
 TEST(PolygonalTest, Equations5And6) {
