@@ -89,10 +89,10 @@ TEST(PaperRates, Fig8CrowdOverSeeds) {
   EXPECT_GE(lower, 7);
 }
 
-// Paper Sec. III-B: ASF gives better orientation in polygonal environments.
+// Paper Sec. III-B: ASF converges faster and gives better orientation in polygonal environments.
 // PSR1 in the office from a 0.4 m / 11 deg initial spread, 20 seeds, RISF alone vs RISF+ASF.
 TEST(PaperRates, AsfHelpsInThePolygonalOffice) {
-  double heading[2] = {0, 0}, position[2] = {0, 0};
+  double heading[2] = {0, 0}, position[2] = {0, 0}, heading_s[2] = {0, 0}, position_s[2] = {0, 0};
   for (int asf = 0; asf < 2; ++asf) {
     RunScenario s = Paper("polygonal_office");
     s.feature_map = asf == 1;
@@ -104,23 +104,37 @@ TEST(PaperRates, AsfHelpsInThePolygonalOffice) {
       const RunResult r = RunClosedLoop(s, o);
       double h = 0, p = 0;
       int k = 0;
+      // Convergence: the time from which the heading stays within 1 deg (the position within
+      // 0.05 m) to the end of the run.
+      double heading_from = 0.0, position_from = 0.0;
       for (const auto& rec : r.records) {
+        const double dh = AngleDistance(rec.step.best.theta, rec.truth.theta);
+        const double dp = Distance(rec.step.best, rec.truth);
+        if (dh >= 1.0 / 57.29578) heading_from = rec.time;
+        if (dp >= 0.05) position_from = rec.time;
         if (rec.time <= 2.0) continue;
-        h += AngleDistance(rec.step.best.theta, rec.truth.theta);
-        p += Distance(rec.step.best, rec.truth);
+        h += dh;
+        p += dp;
         ++k;
       }
       heading[asf] += h / k / 20.0;
       position[asf] += p / k / 20.0;
+      heading_s[asf] += heading_from / 20.0;
+      position_s[asf] += position_from / 20.0;
     }
   }
   std::printf(
       "polygonal_office, mean over 20 seeds after 2 s: RISF %.3f deg / %.3f m, "
-      "RISF+ASF %.3f deg / %.3f m\n",
-      heading[0] * 57.29578, position[0], heading[1] * 57.29578, position[1]);
-  // The paper claims better orientation. With the estimate at the highest-weight sample (not the
-  // first sample after resampling) ASF's sharp heading peak picks that sample, so the heading
-  // gains about 16 % and the position along the walls is looser (measured 0.017 vs 0.033 m).
+      "RISF+ASF %.3f deg / %.3f m; heading within 1 deg for good after %.2f / %.2f s, "
+      "position within 0.05 m after %.2f / %.2f s (RISF / RISF+ASF)\n",
+      heading[0] * 57.29578, position[0], heading[1] * 57.29578, position[1], heading_s[0],
+      heading_s[1], position_s[0], position_s[1]);
+  // The paper claims faster convergence and better orientation. Measured: the heading settles
+  // within 1 deg after 2.2 s instead of 9.3 s and is 16 % closer after 2 s (0.282 vs 0.337 deg).
+  // The position is not helped: with the estimate at the highest-weight sample, ASF's sharp
+  // heading peak picks that sample, and the position along the walls is looser (0.033 vs
+  // 0.017 m, within 0.05 m for good after 14.1 s instead of 1.5 s).
+  EXPECT_LT(heading_s[1], 0.5 * heading_s[0]);
   EXPECT_LT(heading[1], 0.9 * heading[0]);
   EXPECT_LT(position[1], 0.05);
 }
