@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <tuple>
 
 namespace dsloc {
@@ -19,7 +20,7 @@ Pose2 ModeSample(const SampleSet& samples, double cell_xy, double cell_theta) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Pose2& p = samples[i].pose;
     const Key k{std::lround(std::floor(p.x / cell_xy)), std::lround(std::floor(p.y / cell_xy)),
-                std::lround(std::floor((NormalizeAngle(p.theta) + M_PI) / cell_theta))};
+                std::lround(std::floor((NormalizeAngle(p.theta) + std::numbers::pi) / cell_theta))};
     auto [it, inserted] = bins.try_emplace(k, Bin{0.0, i});
     Bin& b = it->second;
     b.weight += samples[i].weight;

@@ -1,5 +1,5 @@
-// The status measures that feed the localization Petri net: v(s), reliability, corruption ratio
-// and the polygonal test. Source: Lee & Chung (2006) Sec. III-B..E, eq. (5)-(7).
+// The status measures that feed the localization Petri net: v(s), reliability, corruption ratio,
+// the polygonal test, and dsloc's longer-beam share. Source: Lee & Chung (2006) Sec. III-B..E.
 #pragma once
 
 #include <optional>

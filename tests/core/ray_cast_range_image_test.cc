@@ -58,16 +58,22 @@ TEST(RangeImageRayCaster, BatchEqualsSingleRays) {
   const BeamFan fan = PaperFan();
   const std::vector<double> batch = c.ScanBatch(poses, fan);
   ASSERT_EQ(batch.size(), poses.size() * 181);
+  // Against Range() of each beam's summed angle (Scan() is ScanBatch() of one pose, so comparing
+  // with it would compare the batch with itself).
+  int differ = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const std::vector<double> one = c.Scan(poses[i], fan);
-    for (std::size_t j = 0; j < one.size(); ++j) {
-      if (one[j] == kNoReturn) {
-        ASSERT_EQ(batch[i * 181 + j], kNoReturn) << i << " " << j;
-      } else {
-        ASSERT_NEAR(batch[i * 181 + j], one[j], 1e-9) << i << " " << j;
-      }
+    for (std::size_t j = 0; j < 181; ++j) {
+      const double a =
+          poses[i].theta + fan.angle_min + static_cast<double>(j) * fan.angle_increment;
+      const double one = c.Range(poses[i].Translation(), a, fan.max_range);
+      const double b = batch[i * 181 + j];
+      const bool same = one == kNoReturn ? b == kNoReturn : std::abs(b - one) < 1e-9;
+      differ += same ? 0 : 1;
     }
   }
+  std::printf("range_image batch vs Range(): %d of %zu beams differ\n", differ, poses.size() * 181);
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(c.Scan(poses[0], fan), std::vector<double>(batch.begin(), batch.begin() + 181));
 }
 
 // The bar for the fast method: p99 absolute error <= 0.10 m against the exact method

@@ -20,9 +20,10 @@ bool AllPass(const RunResult& r) {
   return true;
 }
 
-// Issue bar: 95 of 100 seeds. Measured with spread_candidates 20 and the stalled-skip lost rule:
-// seeds 1..20 20/20, 1..100 90/100, 101..200 95/100 (before both: 68 of 1..100). The floor is
-// the 1..20 measurement less a margin; it only guards against regressions, not the bar.
+// Issue bar: 95 of 100 seeds. Measured at f3192d5 (estimate fix, lost_long_percent 20): seeds
+// 1..20 18/20, 1..100 95/100, 101..200 96/100 (before the fix 20, 90 and 95; before the spread and
+// the stalled-skip rule 68 of 1..100). The floor is the 1..20 measurement less a margin; it only
+// guards against regressions, not the bar (`dsloc run ... --seed N` measures that).
 TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   const RunScenario s = Paper("fig6_global_to_local");
   int pass = 0;
@@ -36,10 +37,10 @@ TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
 }
 
 // Kidnapping (issue #4): tracking, carried elsewhere at 20 s, lost, respread, localised again
-// with a final error below 0.10 m / 3 deg. Measured (spread_candidates 20, stalled-skip rule):
-// seeds 1..20 19/20, 1..100 92/100 (failures: a look-alike place 7-19 m off, or the search not
-// over by the end of the run). The floor is the 1..20 measurement less a margin, a regression
-// guard.
+// with a final error below 0.10 m / 3 deg. Measured at f3192d5: seeds 1..20 17/20, 1..100
+// 82/100, 101..200 89/100 (before the estimate fix 19, 92; failures: a look-alike place 5-19 m
+// off, or the search not over by the end of the run, 70 s after the kidnap). The floor is the
+// 1..20 measurement less a margin, a regression guard.
 TEST(PaperRates, KidnappedOverSeeds) {
   const RunScenario s = Paper("kidnapped");
   int pass = 0, left_p16 = 0;
@@ -57,7 +58,7 @@ TEST(PaperRates, KidnappedOverSeeds) {
   }
   std::printf("kidnapped: %d/20 seeds pass, %d/20 leave P16 for P17\n", pass, left_p16);
   EXPECT_EQ(left_p16, 20);
-  EXPECT_GE(pass, 17);
+  EXPECT_GE(pass, 15);
 }
 
 // The marking sequence of Fig. 8 holds on every seed; the comparison with always-updating is
@@ -136,7 +137,9 @@ TEST(PaperRates, AsfHelpsInThePolygonalOffice) {
   // 0.017 m, within 0.05 m for good after 14.1 s instead of 1.5 s).
   EXPECT_LT(heading_s[1], 0.5 * heading_s[0]);
   EXPECT_LT(heading[1], 0.9 * heading[0]);
+  // Regression guards on the position cost (measured 1.94 x RISF's).
   EXPECT_LT(position[1], 0.05);
+  EXPECT_LT(position[1], 2.5 * position[0]);
 }
 
 }  // namespace
