@@ -53,7 +53,8 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
     p.motion = n;
   }
   p.update_beams = static_cast<int>(m.IntegerOr("update_beams", p.update_beams, 0, 10000));
-  p.ray_caster = m.Choice("ray_caster", {"exact", "marching", "strip_table"}, p.ray_caster);
+  p.ray_caster =
+      m.Choice("ray_caster", {"exact", "marching", "strip_table", "range_image"}, p.ray_caster);
   p.status_switching = m.BoolOr("status_switching", true);
   p.lost_after_updates =
       static_cast<int>(m.IntegerOr("lost_after_updates", p.lost_after_updates, 0, 100000));

@@ -25,6 +25,23 @@ TEST(LocalizationBlock, ReadsGivenKeysOverTheDefaults) {
                    LocalizerParams{}.thresholds.reliability_percent);
 }
 
+TEST(LocalizationBlock, RayCasterAndLostLongPercent) {
+  const LocalizerParams p = Load(testing_files::WriteTemp(
+      "loc_caster.yaml", "ray_caster: range_image\nlost_long_percent: 25\n"));
+  EXPECT_EQ(p.ray_caster, "range_image");
+  EXPECT_DOUBLE_EQ(p.lost_long_percent, 25.0);
+  EXPECT_DOUBLE_EQ(LocalizerParams{}.lost_long_percent, 20.0);
+  const auto error = [](const std::string& name, const std::string& text) {
+    return testing_files::InputErrorOf([](const std::string& path) { Load(path); },
+                                       testing_files::WriteTemp(name, text));
+  };
+  EXPECT_THAT(error("loc_caster_bad.yaml", "ray_caster: lut\n"),
+              HasSubstr("loc_caster_bad.yaml:1:13: ray_caster:"));
+  EXPECT_THAT(error("loc_caster_bad.yaml", "ray_caster: lut\n"), HasSubstr("range_image"));
+  EXPECT_THAT(error("loc_long_bad.yaml", "lost_long_percent: 120\n"),
+              HasSubstr("loc_long_bad.yaml:1:20: lost_long_percent:"));
+}
+
 TEST(LocalizationBlock, RejectsUnknownKeysAndASpreadTooLargeForMemory) {
   const auto error = [](const std::string& name, const std::string& text) {
     return testing_files::InputErrorOf([](const std::string& p) { Load(p); },
