@@ -33,6 +33,14 @@ BeamFan FanOf(const LaserScan& scan) {
           scan.range_max};
 }
 
+// The observation the filter update scores: `full` with only `beams` evenly spread beams.
+Observation UpdateObservation(const Observation& full, int beams) {
+  Observation obs = full;
+  obs.scan = EvenlySpreadBeams(full.scan, beams);
+  obs.fan = FanOf(obs.scan);
+  return obs;
+}
+
 }  // namespace
 
 const char* ToString(SensorUpdate u) {
@@ -243,9 +251,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   if (!params_.status_switching) step.update = SensorUpdate::kRisf;
   if (step.update == SensorUpdate::kRisfAsf && !risf_asf_) step.update = SensorUpdate::kRisf;
   if (step.update != SensorUpdate::kSkip && DueForUpdate(odometry)) {
-    Observation obs = full;
-    obs.scan = EvenlySpreadBeams(scan, params_.update_beams);
-    obs.fan = FanOf(obs.scan);
+    const Observation obs = UpdateObservation(full, params_.update_beams);
     const Similarity& sim = step.update == SensorUpdate::kRisfAsf ? *risf_asf_ : *risf_;
     if (spread_pending_) {
       // The first update of a global start: the uniform samples are drawn again from the
@@ -304,10 +310,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   if ((params_.lost_after_updates > 0 && lost_count_ >= params_.lost_after_updates) ||
       (params_.lost_after_skipped_scans > 0 &&
        stalled_count_ >= params_.lost_after_skipped_scans)) {
-    Observation obs = full;
-    obs.scan = EvenlySpreadBeams(scan, params_.update_beams);
-    obs.fan = FanOf(obs.scan);
-    Respread(obs);
+    Respread(UpdateObservation(full, params_.update_beams));
     step.respread = true;
     measure_after_update();
   }

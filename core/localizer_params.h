@@ -58,12 +58,12 @@ struct LocalizerParams {
   // Short- and long-term averages of the mean sample score; at each resampling a fraction
   // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a
   // wrong convergence or a kidnapping brings fresh hypotheses. 0 disables it.
-  // Beyond the paper: the samples of a respread and Augmented MCL's random samples are drawn
-  // from this many times as many uniform poses, weighed by the current scan and resampled (SIR);
-  // 1 draws them uniformly.
-  int spread_candidates = 1;
   double augmented_alpha_slow = 0.0;
   double augmented_alpha_fast = 0.0;
+  // Beyond the paper: the samples of a global start, a respread and Augmented MCL's random
+  // samples are drawn from this many times as many uniform poses, weighed by the current scan and
+  // resampled (SIR); 1 draws them uniformly.
+  int spread_candidates = 1;
   // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",
   // Gordon et al. 1993) so a robot standing still keeps sample diversity and its estimate keeps
   // improving instead of freezing on duplicated samples. 0 disables it.

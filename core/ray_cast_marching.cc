@@ -11,29 +11,36 @@ namespace dsloc {
 MarchingRayCaster::MarchingRayCaster(const OccupancyGrid& grid)
     : resolution_(grid.resolution()), frame_(grid), field_(grid) {}
 
+MarchingRayCaster::Ray MarchingRayCaster::ToFloat(Vec2 o, Vec2 d, const RaySpan& span) {
+  return {static_cast<float>(o.x), static_cast<float>(o.y),     static_cast<float>(d.x),
+          static_cast<float>(d.y), static_cast<float>(span.t0), static_cast<float>(span.t1)};
+}
+
 std::optional<MarchingRayCaster::Ray> MarchingRayCaster::Clip(Vec2 o, Vec2 d,
                                                               double max_cells) const {
   const auto span = ClipRayToBox(o, d, max_cells, field_.width(), field_.height());
   if (!span) return std::nullopt;
-  return Ray{static_cast<float>(o.x), static_cast<float>(o.y),      static_cast<float>(d.x),
-             static_cast<float>(d.y), static_cast<float>(span->t0), static_cast<float>(span->t1)};
+  return ToFloat(o, d, *span);
+}
+
+inline std::optional<double> MarchingRayCaster::Step(Ray& ray) const {
+  if (!(ray.t <= ray.t_end)) return kNoReturn;
+  const int x = static_cast<int>(ray.ox + ray.t * ray.dx);
+  const int y = static_cast<int>(ray.oy + ray.t * ray.dy);
+  if (x < 0 || y < 0 || x >= field_.width() || y >= field_.height()) return kNoReturn;
+  const float d = field_.AtCells(x, y);
+  if (d <= 0.0f) return static_cast<double>(ray.t) * resolution_;
+  ray.t += std::max(d, 1.0f);
+  return std::nullopt;
 }
 
 double MarchingRayCaster::Range(Vec2 origin, double angle, double max_range) const {
   const double a = frame_.ToLocalAngle(angle);
-  const auto ray =
-      Clip(frame_.ToCells(origin), {std::cos(a), std::sin(a)}, max_range * frame_.inv_res());
+  auto ray = Clip(frame_.ToCells(origin), {std::cos(a), std::sin(a)}, max_range * frame_.inv_res());
   if (!ray) return kNoReturn;
-  const int w = field_.width(), h = field_.height();
-  for (float t = ray->t; t <= ray->t_end;) {
-    const int x = static_cast<int>(ray->ox + t * ray->dx);
-    const int y = static_cast<int>(ray->oy + t * ray->dy);
-    if (x < 0 || y < 0 || x >= w || y >= h) break;
-    const float d = field_.AtCells(x, y);
-    if (d <= 0.0f) return static_cast<double>(t) * resolution_;
-    t += std::max(d, 1.0f);
+  for (;;) {
+    if (const auto range = Step(*ray)) return *range;
   }
-  return kNoReturn;
 }
 
 std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& sensor_poses,
@@ -92,8 +99,7 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
       if (rotate && std::abs(d.x) >= kMinComponent && std::abs(d.y) >= kMinComponent &&
           rounds_alike(d.x, kDirectionGuard) && rounds_alike(d.y, kDirectionGuard) &&
           rotated_span(o, d, span)) {
-        r = Ray{static_cast<float>(o.x), static_cast<float>(o.y),     static_cast<float>(d.x),
-                static_cast<float>(d.y), static_cast<float>(span.t0), static_cast<float>(span.t1)};
+        r = ToFloat(o, d, span);
       } else {
         const double a = frame_.ToLocalAngle(p.theta + fan.angle_min +
                                              static_cast<double>(j) * fan.angle_increment);
@@ -120,32 +126,11 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
   std::size_t slot[kLanes];
   int live = 0;
   while (live < kLanes && take(lane[live], slot[live])) ++live;
-  const int w = field_.width(), h = field_.height();
-  const float* cells = field_.cells().data();
   while (live > 0) {
     for (int k = 0; k < live;) {
-      Ray& r = lane[k];
-      double result = kNoReturn;
-      bool done = !(r.t <= r.t_end);
-      if (!done) {
-        const int x = static_cast<int>(r.ox + r.t * r.dx);
-        const int y = static_cast<int>(r.oy + r.t * r.dy);
-        if (x < 0 || y < 0 || x >= w || y >= h) {
-          done = true;
-        } else {
-          const float d = cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(x)];
-          if (d <= 0.0f) {
-            done = true;
-            result = static_cast<double>(r.t) * resolution_;
-          } else {
-            r.t += std::max(d, 1.0f);
-          }
-        }
-      }
-      if (done) {
-        out[slot[k]] = result;
-        if (!take(r, slot[k])) {
+      if (const auto range = Step(lane[k])) {
+        out[slot[k]] = *range;
+        if (!take(lane[k], slot[k])) {
           --live;
           lane[k] = lane[live];
           slot[k] = slot[live];

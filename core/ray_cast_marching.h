@@ -35,6 +35,10 @@ class MarchingRayCaster final : public RayCaster {
   // The ray from o_cells along the unit vector d, clipped in double precision, then rounded to
   // float for the march; nullopt when it misses the grid within max_cells.
   std::optional<Ray> Clip(Vec2 o_cells, Vec2 d, double max_cells) const;
+  static Ray ToFloat(Vec2 o_cells, Vec2 d, const RaySpan& span);
+  // One march step: the range (m) when the ray enters an occupied cell, kNoReturn when it leaves
+  // the grid or its span, nullopt while it goes on.
+  std::optional<double> Step(Ray& ray) const;
 
   double resolution_;
   GridFrame frame_;

@@ -41,10 +41,10 @@ TEST(KidnapEvent, ReadsTimesAndPosesInOrder) {
 }
 
 TEST(KidnapEvent, RejectsBadEventsWithTheirPath) {
-  EXPECT_THAT(LoadError(Scenario("k1.yaml", "events:\n  - {at: 3, kidnap: [10, 2.5, 0]}\n")),
-              HasSubstr("k1.yaml:7:"));
-  EXPECT_THAT(LoadError(Scenario("k1.yaml", "events:\n  - {at: 3, kidnap: [10, 2.5, 0]}\n")),
-              HasSubstr("a time before the end of the run (duration 3"));
+  const std::string late =
+      LoadError(Scenario("k1.yaml", "events:\n  - {at: 3, kidnap: [10, 2.5, 0]}\n"));
+  EXPECT_THAT(late, HasSubstr("k1.yaml:7:"));
+  EXPECT_THAT(late, HasSubstr("a time before the end of the run (duration 3"));
   EXPECT_THAT(LoadError(Scenario("k2.yaml",
                                  "events:\n  - {at: 2, kidnap: [10, 2.5, 0]}\n"
                                  "  - {at: 1, kidnap: [3, 2.5, 0]}\n")),

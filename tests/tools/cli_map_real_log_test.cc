@@ -60,8 +60,12 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   EXPECT_LT(ate, c.max_ate_mean);
   EXPECT_GT(f1, c.min_f1);
   EXPECT_GT(JsonNumber(r2.out, "registered"), 0.9 * JsonNumber(r2.out, "scans"));
-  if (c.beats_odometry_ate) EXPECT_LT(ate, JsonNumber(r3.out, "ate_mean_m"));
-  if (c.beats_odometry_f1) EXPECT_GT(f1, JsonNumber(cmp_odo.out, "f1"));
+  if (c.beats_odometry_ate) {
+    EXPECT_LT(ate, JsonNumber(r3.out, "ate_mean_m"));
+  }
+  if (c.beats_odometry_f1) {
+    EXPECT_GT(f1, JsonNumber(cmp_odo.out, "f1"));
+  }
 }
 
 // `dsloc replay` of the log on its reference map from an unknown start, with the shipped
@@ -92,13 +96,15 @@ TEST_P(RealLog, ReplayFromAnUnknownStartOnTheReferenceMap) {
 // 0.526 vs 0.537 m / 0.146; Intel 0.243 m / 0.393 vs 1.316 m / 0.126.
 INSTANTIATE_TEST_SUITE_P(
     Carmen, RealLog,
-    // Replay (scenarios/replay/carmen_logs.yaml): first P16 after 46.4 / 61.0 / 123.5 s; error
-    // while P16 mean 0.222 / 0.254 / 0.106 m over 74/292, 104/440 and 270/910 scans.
+    // Replay (scenarios/replay/carmen_logs.yaml): first P16 after 41.4 / 63.6 / 116.3 s; error
+    // while P16 mean 0.178 / 0.265 / 0.112 m over 96/292, 192/440 and 444/910 scans (the bounds
+    // were set from the figures before the estimate fix: 46.4 / 61.0 / 123.5 s, 0.222 / 0.254 /
+    // 0.106 m, 74, 104 and 270 scans).
     testing::Values(LogCase{"freiburg-101", 0.14, 0.35, false, true, 70.0, 0.33, 0.125},
                     LogCase{"aces", 0.24, 0.26, true, true, 92.0, 0.38, 0.115},
                     LogCase{"intel", 0.365, 0.2, true, true, 185.0, 0.16, 0.145}),
-    [](const auto& info) {
-      std::string n = info.param.name;
+    [](const auto& test_info) {
+      std::string n = test_info.param.name;
       for (char& ch : n) ch = ch == '-' ? '_' : ch;
       return n;
     });
