@@ -10,6 +10,7 @@ packages=(
   libpugixml-dev
   libosmesa6-dev
   libsqlite3-dev parallel
+  nlohmann-json3-dev
 )
 
 missing=()
