@@ -37,6 +37,9 @@ find_package(ZLIB REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(SQLite3 REQUIRED)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(DslocLibrary)
+
 add_subdirectory(core)
 add_subdirectory(robots)
 add_subdirectory(sim)

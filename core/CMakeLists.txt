@@ -1,37 +1,25 @@
-# dsloc_core: the localization library (no Box2D, no GL, no file formats, no clock).
-add_library(dsloc_core STATIC)
-target_sources(dsloc_core PRIVATE
-  discrete_status_localizer.cc
-  distance_field.cc
-  feature_map.cc
-  himm.cc
-  map_builder.cc
-  map_compare.cc
-  motion_model.cc
-  occupancy_grid.cc
-  particle_filter.cc
-  random.cc
-  ray_cast_exact.cc
-  ray_cast_marching.cc
-  ray_cast_range_image.cc
-  ray_cast_strip_table.cc
-  ray_caster.cc
-  reference_field.cc
-  resampling.cc
-  sample_init.cc
-  sample_mode.cc
-  scan_lines.cc
-  scan_match_field.cc
-  scan_registration.cc
-  similarity_asf.cc
-  similarity_baselines.cc
-  similarity_risf.cc
-  status_measures.cc
-)
-target_include_directories(dsloc_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dsloc_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
-                      PRIVATE dsloc_warnings)
-
+# core/: the localization library, one static library per folder (no Box2D, GL, file formats or
+# clock outside io/). Links, innermost first:
+#   common <- map <- features <- raycast <- sensor_model <- filter <- status <- localizer
+#   map, features, raycast, sensor_model <- mapping;  common <- petri;  map <- planning
+#   map, features, petri <- io
+add_subdirectory(common)
+add_subdirectory(map)
+add_subdirectory(features)
+add_subdirectory(raycast)
+add_subdirectory(sensor_model)
+add_subdirectory(filter)
+add_subdirectory(status)
 add_subdirectory(petri)
+add_subdirectory(localizer)
+add_subdirectory(mapping)
 add_subdirectory(planning)
 add_subdirectory(io)
+
+# dsloc_core: every algorithm library of core/ (not io), for consumers that want all of them.
+add_library(dsloc_core INTERFACE)
+target_link_libraries(dsloc_core INTERFACE dsloc_common dsloc_map dsloc_features dsloc_raycast
+                      dsloc_sensor_model dsloc_filter dsloc_status dsloc_petri dsloc_localizer
+                      dsloc_mapping dsloc_planning)
+add_library(dsloc::core ALIAS dsloc_core)
+set_target_properties(dsloc_core PROPERTIES EXPORT_NAME core)

@@ -5,4 +5,4 @@ target_sources(dsloc_robots PRIVATE
   robot_yaml.cc
   wheel_odometry.cc
 )
-target_link_libraries(dsloc_robots PUBLIC dsloc_core dsloc_core_io PRIVATE dsloc_warnings)
+target_link_libraries(dsloc_robots PUBLIC dsloc_core dsloc_core_io PRIVATE Eigen3::Eigen dsloc_warnings)

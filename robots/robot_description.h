@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 #include "robots/twist.h"
 
 namespace dsloc {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/twist.h"
+#include "core/common/twist.h"
 
 namespace dsloc {
 

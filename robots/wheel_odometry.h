@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/pose2.h"
-#include "core/random.h"
+#include "core/common/pose2.h"
+#include "core/common/random.h"
 #include "robots/robot_description.h"
 
 namespace dsloc {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/discrete_status_localizer.h"
+#include "core/localizer/discrete_status_localizer.h"
 #include "core/planning/grid_planner.h"
 #include "core/planning/path_follower.h"
 #include "core/planning/random_explorer.h"

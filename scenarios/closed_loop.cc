@@ -7,7 +7,7 @@
 
 #include "core/io/input_error.h"
 #include "core/io/petri_net_yaml.h"
-#include "core/status_measures.h"
+#include "core/status/status_measures.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/discrete_status_localizer.h"
+#include "core/localizer/discrete_status_localizer.h"
 #include "scenarios/run_scenario.h"
 #include "sim/simulation.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/localizer_params.h"
+#include "core/localizer/localizer_params.h"
 #include "scenarios/expectations.h"
 #include "scenarios/sim_scenario.h"
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/random.h"
+#include "core/common/random.h"
 #include "sim/crowd_spec.h"
 #include "sim/physics_world.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 #include "sim/social_force.h"
 
 namespace dsloc {

@@ -4,8 +4,8 @@
 
 #include <box2d/box2d.h>
 
-#include "core/laser_scan.h"
-#include "core/random.h"
+#include "core/common/laser_scan.h"
+#include "core/common/random.h"
 #include "robots/robot_description.h"
 #include "sim/physics_world.h"
 

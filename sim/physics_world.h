@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/occupancy_grid.h"
-#include "core/pose2.h"
+#include "core/map/occupancy_grid.h"
+#include "core/common/pose2.h"
 #include "sim/world_description.h"
 
 namespace dsloc {

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/random.h"
+#include "core/common/random.h"
 #include "sim/simulation.h"
 
 namespace dsloc {

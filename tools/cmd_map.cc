@@ -10,9 +10,9 @@
 
 #include "core/io/input_error.h"
 #include "core/io/map_server.h"
-#include "core/map_builder.h"
-#include "core/map_compare.h"
-#include "core/trajectory_error.h"
+#include "core/mapping/map_builder.h"
+#include "core/mapping/map_compare.h"
+#include "core/common/trajectory_error.h"
 #include "tools/cli_common.h"
 #include "tools/map_inputs.h"
 

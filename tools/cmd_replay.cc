@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "core/discrete_status_localizer.h"
-#include "core/feature_map.h"
+#include "core/localizer/discrete_status_localizer.h"
+#include "core/features/feature_map.h"
 #include "core/io/map_server.h"
 #include "core/io/petri_net_yaml.h"
-#include "core/trajectory_error.h"
+#include "core/common/trajectory_error.h"
 #include "scenarios/run_scenario.h"
 #include "tools/cli_common.h"
 #include "tools/map_inputs.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/map_builder.h"
-#include "core/occupancy_grid.h"
+#include "core/mapping/map_builder.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc::cli {
 

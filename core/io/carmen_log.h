@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/pose2.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
 
 namespace dsloc {
 

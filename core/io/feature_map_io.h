@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/feature_map.h"
+#include "core/features/feature_map.h"
 
 namespace dsloc {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/io/input_error.h"
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 
 namespace dsloc {
 

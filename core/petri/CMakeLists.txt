@@ -1,5 +1,5 @@
 # Petri net engine and the localization net (core/petri). The net ships as data
-# (localization_net.yaml) and is embedded into dsloc_core so no file system access is needed.
+# (localization_net.yaml) and is embedded into dsloc_petri so no file system access is needed.
 set(_net_yaml ${CMAKE_CURRENT_SOURCE_DIR}/localization_net.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_net_yaml})
 file(READ ${_net_yaml} DSLOC_LOCALIZATION_NET_YAML)
@@ -10,10 +10,11 @@ endif()
 configure_file(localization_net_text.cc.in ${CMAKE_CURRENT_BINARY_DIR}/localization_net_text.cc
                @ONLY)
 
-target_sources(dsloc_core PRIVATE
-  firing.cc
-  marking.cc
-  net_state.cc
-  petri_net.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/localization_net_text.cc
-)
+dsloc_library(dsloc_petri
+  SOURCES
+    firing.cc
+    marking.cc
+    net_state.cc
+    petri_net.cc
+    ${CMAKE_CURRENT_BINARY_DIR}/localization_net_text.cc
+  PUBLIC dsloc_common)

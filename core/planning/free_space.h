@@ -2,8 +2,8 @@
 // Source: the corridor test of simple reactive obstacle avoidance.
 #pragma once
 
-#include "core/laser_scan.h"
-#include "core/pose2.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
 
 namespace dsloc {
 

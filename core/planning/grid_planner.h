@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/occupancy_grid.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 

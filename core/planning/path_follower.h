@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "core/pose2.h"
-#include "core/twist.h"
+#include "core/common/pose2.h"
+#include "core/common/twist.h"
 
 namespace dsloc {
 

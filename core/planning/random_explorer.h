@@ -4,10 +4,10 @@
 // wander behaviour.
 #pragma once
 
-#include "core/laser_scan.h"
-#include "core/pose2.h"
-#include "core/random.h"
-#include "core/twist.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
+#include "core/common/random.h"
+#include "core/common/twist.h"
 
 namespace dsloc {
 

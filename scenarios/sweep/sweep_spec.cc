@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "core/io/yaml_map.h"
-#include "core/random.h"
+#include "core/common/random.h"
 #include "scenarios/run_scenario.h"
 #include "scenarios/sweep/sweep_metrics.h"
 #include "scenarios/sweep/sweep_overrides.h"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/pose2.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
 #include "sim/render/world_geometry.h"
 
 namespace dsloc {

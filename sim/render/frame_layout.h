@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 
 namespace dsloc {
 

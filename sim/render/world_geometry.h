@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 #include "sim/physics_world.h"
 
 namespace dsloc {

@@ -1,34 +1,38 @@
+# Unit tests of core/, mirroring its folders; one program for the algorithm libraries.
 dsloc_add_test(dsloc_core_tests
   SOURCES
-    central_claim_test.cc
-    feature_map_test.cc
-    motion_model_test.cc
-    occupancy_grid_test.cc
-    particle_filter_test.cc
-    pose2_test.cc
-    random_test.cc
-    ray_cast_exact_test.cc
-    ray_cast_marching_test.cc
-    ray_cast_range_image_test.cc
-    ray_cast_strip_table_test.cc
-    resampling_test.cc
-    sample_mode_test.cc
-    similarity_test.cc
-    status_measures_test.cc
+    common/pose2_test.cc
+    common/random_test.cc
+    features/feature_map_test.cc
+    filter/motion_model_test.cc
+    filter/particle_filter_test.cc
+    filter/resampling_test.cc
+    filter/sample_mode_test.cc
+    map/occupancy_grid_test.cc
+    raycast/ray_cast_exact_test.cc
+    raycast/ray_cast_marching_test.cc
+    raycast/ray_cast_range_image_test.cc
+    raycast/ray_cast_strip_table_test.cc
+    sensor_model/similarity_test.cc
+    status/status_measures_test.cc
+  LIBS dsloc_core)
+
+# The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
+dsloc_add_test(dsloc_localizer_tests
+  SOURCES
+    localizer/central_claim_test.cc
+    localizer/discrete_status_localizer_test.cc
+  LIBS dsloc_core dsloc_core_io)
+
+dsloc_add_test(dsloc_map_building_tests
+  SOURCES
+    mapping/certainty_tiles_test.cc
+    mapping/himm_test.cc
+    mapping/map_builder_test.cc
+    mapping/reference_field_test.cc
+    mapping/scan_match_field_test.cc
   LIBS dsloc_core)
 
 add_subdirectory(io)
 add_subdirectory(petri)
 add_subdirectory(planning)
-dsloc_add_test(dsloc_map_building_tests
-  SOURCES
-    certainty_tiles_test.cc
-    himm_test.cc
-    map_builder_test.cc
-    reference_field_test.cc
-    scan_match_field_test.cc
-  LIBS dsloc_core)
-# The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
-dsloc_add_test(dsloc_localizer_tests
-  SOURCES discrete_status_localizer_test.cc
-  LIBS dsloc_core dsloc_core_io)

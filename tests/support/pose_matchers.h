@@ -6,7 +6,7 @@
 
 #include <ostream>
 
-#include "core/pose2.h"
+#include "core/common/pose2.h"
 
 namespace dsloc {
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/ray_caster.h"
+#include "core/raycast/ray_caster.h"
 
 namespace dsloc {
 

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/occupancy_grid.h"
-#include "core/random.h"
+#include "core/map/occupancy_grid.h"
+#include "core/common/random.h"
 
 namespace dsloc {
 

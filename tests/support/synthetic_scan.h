@@ -6,9 +6,9 @@
 #include <numbers>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/random.h"
-#include "core/ray_cast_exact.h"
+#include "core/common/laser_scan.h"
+#include "core/common/random.h"
+#include "core/raycast/ray_cast_exact.h"
 
 namespace dsloc {
 

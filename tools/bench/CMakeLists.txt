@@ -22,5 +22,5 @@ target_compile_definitions(render_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOUR
 dsloc_add_benchmark(dsloc_scenario_bench SOURCES scenario_bench.cc LIBS dsloc_scenarios)
 target_compile_definitions(dsloc_scenario_bench PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-dsloc_add_benchmark(core_map_bench SOURCES map_bench.cc LIBS dsloc_core_io)
+dsloc_add_benchmark(core_map_bench SOURCES map_bench.cc LIBS dsloc_mapping dsloc_core_io)
 target_compile_definitions(core_map_bench PRIVATE DSLOC_DATASETS_DIR="${DSLOC_DATASETS_DIR}")

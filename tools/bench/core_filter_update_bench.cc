@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "core/particle_filter.h"
-#include "core/ray_caster.h"
-#include "core/sample_init.h"
+#include "core/filter/particle_filter.h"
+#include "core/raycast/ray_caster.h"
+#include "core/filter/sample_init.h"
 #include "tests/support/synthetic_hall.h"
 #include "tests/support/synthetic_scan.h"
 #include "tools/bench/core_bench_support.h"

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "core/ray_cast_exact.h"
-#include "core/ray_caster.h"
+#include "core/raycast/ray_cast_exact.h"
+#include "core/raycast/ray_caster.h"
 #include "tests/support/range_error.h"
 #include "tests/support/synthetic_hall.h"
 #include "tools/bench/core_bench_support.h"

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "core/io/carmen_log.h"
-#include "core/map_builder.h"
-#include "core/scan_registration.h"
+#include "core/mapping/map_builder.h"
+#include "core/mapping/scan_registration.h"
 
 namespace dsloc {
 namespace {

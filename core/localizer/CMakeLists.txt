@@ -1,0 +1,3 @@
+# The discrete-status localizer: the filter, the status measures and the Petri net together.
+dsloc_library(dsloc_localizer SOURCES discrete_status_localizer.cc
+              PUBLIC dsloc_filter dsloc_status dsloc_petri)

@@ -1,0 +1,94 @@
+// The integrated discrete-status localizer: after every scan it computes the status measures,
+// fires the situation events t1-t8 of the localization Petri net, settles t9-t17, and lets the
+// marking choose the sensor update (P9/P10/P11), the behaviour (P12/P13) and the position source
+// (P14-P17). Source: Lee & Chung (2006) Sec. III, Figs. 2-3; DESIGN.md (reconstructed net).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/features/feature_map.h"
+#include "core/localizer/localizer_params.h"
+#include "core/map/occupancy_grid.h"
+#include "core/petri/net_state.h"
+#include "core/common/random.h"
+#include "core/raycast/ray_caster.h"
+
+namespace dsloc {
+
+enum class SensorUpdate { kRisfAsf, kRisf, kSkip };                       // P9, P10, P11
+enum class Behaviour { kPathTracking, kRandomMotion };                    // P12, P13
+enum class PositionSource { kInitial, kOdometry, kLocalizer, kUnknown };  // P14..P17
+
+struct LocalizerStep {
+  StatusReport status;               // v(s), reliability, corruption, polygonal + the events
+  std::vector<std::string> marking;  // marked places, in the net's order
+  SensorUpdate update = SensorUpdate::kRisf;
+  Behaviour behaviour = Behaviour::kRandomMotion;
+  PositionSource source = PositionSource::kUnknown;
+  std::optional<Pose2> position;  // the robot position the net publishes (none when P17)
+  Pose2 best;                     // the estimate: the highest-weight sample's neighbourhood mean
+  int samples = 0;
+  bool respread = false;      // the lost detector spread the samples again
+  bool degenerate = false;    // every likelihood was unusable
+  double long_percent = 0.0;  // beams reading > 10 % longer than the best sample predicts
+};
+
+class DiscreteStatusLocalizer {
+ public:
+  // `net`/`initial` is the localization net (core/io LoadLocalizationNet() gives the built-in
+  // one). Without `initial_pose` the samples start uniform over free space (P17); with it they
+  // start around it and t14 (InitialPose) puts the position token in P14.
+  DiscreteStatusLocalizer(const OccupancyGrid& map, std::optional<FeatureMap> features,
+                          PetriNet net, Marking initial, const LocalizerParams& params,
+                          std::uint64_t seed, std::optional<Pose2> initial_pose = std::nullopt);
+  ~DiscreteStatusLocalizer();
+
+  // One laser update with the odometry pose (odom frame) taken at the scan's time.
+  LocalizerStep Update(const Pose2& odometry, const LaserScan& scan);
+
+  const SampleSet& samples() const { return filter_.samples(); }
+  const NetState& net() const { return net_; }
+  const LocalizerParams& params() const { return params_; }
+  // The reference ranges of `base` for every beam of `scan` (for corruption flags in renders).
+  std::vector<double> ReferenceRanges(const Pose2& base, const LaserScan& scan) const;
+
+ private:
+  void FireSituation(std::string_view yes, std::string_view no, bool condition);
+  SampleSet Spread(int n, const Observation& obs);
+  void Respread(const Observation& obs);
+  bool DueForUpdate(const Pose2& odometry) const;
+  bool WeighAndResample(const Observation& obs, const Similarity& sim);
+
+  OccupancyGrid map_;
+  std::optional<FeatureMap> features_;
+  LocalizerParams params_;
+  std::unique_ptr<RayCaster> caster_;        // for the filter update (many poses)
+  std::unique_ptr<RayCaster> exact_caster_;  // for the status measures (one or two poses)
+  std::unique_ptr<Similarity> risf_;
+  std::unique_ptr<Similarity> risf_asf_;
+  NetState net_;
+  ParticleFilter filter_;
+  Rng motion_rng_;
+  Rng resample_rng_;
+  Rng init_rng_;
+  std::optional<Pose2> last_odometry_;
+  std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
+  // The paper's estimate: the highest-weight sample at the last weighting (resampling then makes
+  // every weight equal), moved by the odometry since, as dead reckoning is; none after a spread.
+  std::optional<Pose2> best_;
+  int lost_count_ = 0;
+  int stalled_count_ = 0;               // consecutive scans in P5, P8 and P11
+  bool spread_pending_ = false;         // a global start whose first update draws from the scan
+  double w_slow_ = 0.0, w_fast_ = 0.0;  // Augmented MCL score averages
+  std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
+  int scans_since_update_ = 0;
+};
+
+const char* ToString(SensorUpdate u);
+const char* ToString(Behaviour b);
+const char* ToString(PositionSource s);
+
+}  // namespace dsloc

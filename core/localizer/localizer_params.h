@@ -1,0 +1,78 @@
+// Parameters of the discrete-status localizer (filter, sensor models, status thresholds, and the
+// choices dsloc adds beyond the paper). Source: Lee & Chung (2006) Sec. III; DESIGN.md.
+#pragma once
+
+#include <string>
+
+#include "core/filter/motion_model.h"
+#include "core/filter/particle_filter.h"
+#include "core/features/scan_lines.h"
+#include "core/sensor_model/similarity.h"
+#include "core/status/status_measures.h"
+
+namespace dsloc {
+
+struct LocalizerParams {
+  StatusThresholds thresholds;  // 30 m^2, 50 %, 50 %, 10 % (the paper's values)
+  SampleCountParams counts;     // 1000 while global, fewer while tracking
+  Pose2 laser_in_base;          // the laser the localizer uses, in base_link
+  MotionModel motion = DiffDriveNoise{0.05, 0.05, 0.05, 0.05};
+  SimilarityParams similarity;
+  HoughParams hough;
+  std::string ray_caster = "marching";
+  // Beams the filter update scores (evenly spread, as AMCL's max_beams); the status measures
+  // always use every beam. 0 = all beams.
+  int update_beams = 61;
+  // false: always update with RISF and publish the best sample (the paper's "without our scheme"
+  // comparison, Fig. 8 dotted line); the net still runs for the record.
+  bool status_switching = true;
+  // Beyond the paper: after this many consecutive scans that are local (P5) and unreliable (P8)
+  // with inconsistent long readings (see below), or local, static (P3) and unreliable, or local
+  // with more than lost_long_percent longer beams whatever the reliability, the robot is taken to
+  // be lost (kidnapped, or converged to a look-alike place) and the samples are spread again;
+  // 0 disables it.
+  int lost_after_updates = 15;
+  // Beyond the paper: after this many consecutive scans local (P5), unreliable (P8) and skipping
+  // the update (P11, a "dynamic" scene), the robot is taken to be lost too: a wrong estimate makes
+  // a static scene look dynamic for good, a crowd moves on (Fig. 8's lasts ~15 s). 0 disables it.
+  int lost_after_skipped_scans = 250;
+  // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
+  // robot has moved this far since the last one, or after `update_every_scans` scans; the status
+  // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied
+  // recursively) and the samples are resampled when the effective sample size falls below
+  // `resample_ess_fraction` N or the adaptive count changes.
+  double update_min_translation = 0.10;  // m
+  double update_min_rotation = 0.10;     // rad
+  int update_every_scans = 10;
+  double resample_ess_fraction = 0.5;
+  // Beyond the paper: unmodelled obstacles only shorten ranges. Beams that read more than the
+  // range-error fraction LONGER than the reference cannot come from people; when this percentage
+  // of them is exceeded while tracking, the estimate is counted as inconsistent (lost detector).
+  double inconsistent_long_percent = 10.0;
+  // Beyond the paper: above this percentage of longer beams the estimate counts as lost while
+  // tracking even when it is reliable (P7): a look-alike place can explain most beams, but people
+  // never lengthen one. Measured on fig6 traces: 4.5 % median, 14.5 % p99 while within 0.3 m of
+  // the true pose; 17 % median at a wrong place.
+  double lost_long_percent = 20.0;
+  // Beyond the paper: Augmented MCL (Thrun et al., PR Table 8.3, as AMCL's recovery_alpha_*).
+  // Short- and long-term averages of the mean sample score; at each resampling a fraction
+  // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a
+  // wrong convergence or a kidnapping brings fresh hypotheses. 0 disables it.
+  double augmented_alpha_slow = 0.0;
+  double augmented_alpha_fast = 0.0;
+  // Beyond the paper: the samples of a global start, a respread and Augmented MCL's random
+  // samples are drawn from this many times as many uniform poses, weighed by the current scan and
+  // resampled (SIR); 1 draws them uniformly.
+  int spread_candidates = 1;
+  // Beyond the paper: after resampling every sample is jittered by N(0, sd^2) ("roughening",
+  // Gordon et al. 1993) so a robot standing still keeps sample diversity and its estimate keeps
+  // improving instead of freezing on duplicated samples. 0 disables it.
+  double roughening_xy = 0.005;        // m
+  double roughening_theta = 0.002;     // rad
+  double unreliable_roughening = 1.0;  // factor on both while the estimate is unreliable (P8)
+  // Spread of the initial samples around a given initial pose (P14).
+  double initial_sd_xy = 0.15;     // m
+  double initial_sd_theta = 0.08;  // rad
+};
+
+}  // namespace dsloc

@@ -1,0 +1,41 @@
+// A 2D occupancy grid with resolution and an origin pose (with yaw).
+// Source: ROS map_server conventions.
+#include "core/map/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dsloc {
+
+OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 origin, Cell fill)
+    : width_(width), height_(height), resolution_(resolution), origin_(origin) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("OccupancyGrid: size must be > 0");
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    throw std::invalid_argument("OccupancyGrid: resolution must be finite and > 0");
+  }
+  cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
+}
+
+Vec2 OccupancyGrid::WorldToLocal(Vec2 p) const {
+  const Pose2 inv = origin_.Inverse();
+  return inv * p;
+}
+
+Vec2 OccupancyGrid::LocalToWorld(Vec2 local) const { return origin_ * local; }
+
+CellIndex OccupancyGrid::WorldToCell(Vec2 p) const {
+  const Vec2 l = WorldToLocal(p);
+  return {static_cast<int>(std::floor(l.x / resolution_)),
+          static_cast<int>(std::floor(l.y / resolution_))};
+}
+
+Vec2 OccupancyGrid::CellCenter(CellIndex c) const {
+  return LocalToWorld({(c.x + 0.5) * resolution_, (c.y + 0.5) * resolution_});
+}
+
+std::size_t OccupancyGrid::CountOf(Cell v) const {
+  return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), v));
+}
+
+}  // namespace dsloc

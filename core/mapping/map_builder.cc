@@ -1,0 +1,99 @@
+// Map building driver: predict from odometry, register, add to the reference; then HIMM.
+// Source: Lee & Chung (2006) Sec. II-C.
+#include "core/mapping/map_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace dsloc {
+
+std::vector<Pose2> OdometryPoses(const std::vector<MapInput>& inputs, const Pose2& initial_pose) {
+  std::vector<Pose2> out;
+  out.reserve(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    out.push_back(i == 0 ? initial_pose
+                         : out.back() * Between(inputs[i - 1].odometry, inputs[i].odometry));
+  }
+  return out;
+}
+
+OccupancyGrid GridFromPoses(const std::vector<MapInput>& inputs, const std::vector<Pose2>& poses,
+                            const MapBuilderParams& p) {
+  const double res = p.registrar.resolution;
+  double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
+  auto grow = [&](Vec2 q) {
+    lo_x = std::min(lo_x, q.x);
+    lo_y = std::min(lo_y, q.y);
+    hi_x = std::max(hi_x, q.x);
+    hi_y = std::max(hi_y, q.y);
+  };
+  std::vector<LaserScan> scans;
+  scans.reserve(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    LaserScan s = inputs[i].scan;
+    for (double& r : s.ranges) {
+      if (std::isfinite(r) && r > p.map_range) r = kNoReturn;
+    }
+    const Pose2 sensor = poses[i] * p.laser_mount;
+    grow(sensor.Translation());
+    for (std::size_t j = 0; j < s.ranges.size(); ++j) {
+      if (!s.IsValid(j)) continue;
+      const double a = sensor.theta + s.BeamAngle(j);
+      grow(sensor.Translation() + Vec2{s.ranges[j] * std::cos(a), s.ranges[j] * std::sin(a)});
+    }
+    scans.push_back(std::move(s));
+  }
+  if (inputs.empty()) return OccupancyGrid(1, 1, res);
+  // Snap the origin to the lattice so maps of the same run share cells.
+  const double ox = std::floor((lo_x - p.margin) / res) * res;
+  const double oy = std::floor((lo_y - p.margin) / res) * res;
+  const int w = static_cast<int>(std::ceil((hi_x + p.margin - ox) / res));
+  const int h = static_cast<int>(std::ceil((hi_y + p.margin - oy) / res));
+  Himm himm(w, h, res, {ox, oy, 0.0}, p.himm);
+  for (std::size_t i = 0; i < scans.size(); ++i) himm.Integrate(poses[i] * p.laser_mount, scans[i]);
+  return himm.ToGrid();
+}
+
+MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderParams& p,
+                        const MapProgress& progress) {
+  MapBuildResult out;
+  out.poses.reserve(inputs.size());
+  ScanRegistrar registrar(p.registrar);
+  const Pose2 mount_inv = p.laser_mount.Inverse();
+  std::optional<Pose2> last_key;  // robot pose of the last scan added to the reference
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const Pose2 predicted =
+        i == 0 ? p.initial_pose
+               : out.poses.back() * Between(inputs[i - 1].odometry, inputs[i].odometry);
+    Pose2 pose = predicted;
+    bool add = true;
+    if (p.registration && i > 0) {
+      const RegistrationResult r = registrar.Register(predicted * p.laser_mount, inputs[i].scan);
+      if (r.registered) {
+        pose = r.pose * mount_inv;
+        ++out.registered;
+      } else if (r.novel) {
+        ++out.novel;
+      } else {
+        ++out.rejected;
+        add = false;  // a rejected scan (e.g. a person in front of the laser) stays out of the
+                      // reference, so it cannot mislead the registration of later scans
+      }
+    }
+    out.poses.push_back(pose);
+    const bool key = !last_key || Distance(pose, *last_key) >= p.keyframe_xy ||
+                     AngleDistance(pose.theta, last_key->theta) >= p.keyframe_theta;
+    if (p.registration && add && key) {
+      registrar.Add(pose * p.laser_mount, inputs[i].scan);
+      last_key = pose;
+    }
+    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(inputs.size()));
+  }
+  out.grid = GridFromPoses(inputs, out.poses, p);
+  if (p.extract_features) out.features = ExtractFeatureMap(out.grid);
+  return out;
+}
+
+}  // namespace dsloc

@@ -1,0 +1,25 @@
+// Exact reference ranges: cell-by-cell grid traversal (DDA) to the first occupied cell.
+// Source: Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (Eurographics 1987).
+#pragma once
+
+#include "core/raycast/ray_caster.h"
+
+namespace dsloc {
+
+// Visits every cell the ray crosses, in order; the range is the ray parameter at which the first
+// occupied cell is entered. Error: none beyond floating point (this is the reference).
+class ExactRayCaster final : public RayCaster {
+ public:
+  explicit ExactRayCaster(const OccupancyGrid& grid);
+  std::string_view name() const override { return "exact"; }
+  double Range(Vec2 origin, double angle, double max_range) const override;
+  std::size_t MemoryBytes() const override { return occupied_.size(); }
+
+ private:
+  int width_, height_;
+  double resolution_;
+  GridFrame frame_;
+  std::vector<std::uint8_t> occupied_;  // 1 = occupied, row-major like the grid
+};
+
+}  // namespace dsloc

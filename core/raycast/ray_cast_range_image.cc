@@ -1,0 +1,337 @@
+// Fast reference ranges: a precomputed polar "range image" of hit planes at lattice positions.
+// Source: dsloc design (see the header); exact build by Amanatides & Woo DDA with EDT skipping.
+#include "core/raycast/ray_cast_range_image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include "core/map/distance_field.h"
+#include "core/common/laser_scan.h"
+
+namespace dsloc {
+namespace {
+
+constexpr std::uint16_t kMiss = 0xffff;  // the stored ray leaves the grid without a hit
+constexpr std::uint16_t kSelf = 0xfffe;  // the lattice position lies in an occupied cell
+constexpr std::uint16_t kYAxis = 0x8000;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Heading a (rad, any value) as a position in [0, bins) of the heading bins.
+double BinPosition(double a, double bin_scale) {
+  return (a - kTwoPi * std::floor(a * (1.0 / kTwoPi))) * bin_scale;
+}
+
+// floor() without the libm call (x must be within +-2^62).
+long FloorToLong(double x) {
+  const auto i = static_cast<long>(x);
+  return i - (x < static_cast<double>(i) ? 1 : 0);
+}
+
+// The face through which the ray o + t d (o inside the grid, |d| = 1) first enters an occupied
+// cell. Far from walls it skips by the distance field: a point in a cell whose centre is D cells
+// from the nearest occupied centre is at least D - sqrt(2) from every occupied cell, so a step of
+// D - 1.5 (>= 1 cell when D >= 2.5) cannot jump over one; near walls it walks cell by cell (DDA),
+// which is exact.
+std::uint16_t FirstFace(const std::vector<std::uint8_t>& occ, const DistanceField& field, int w,
+                        int h, Vec2 o, Vec2 d) {
+  const auto at = [w](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+  };
+  int ix = static_cast<int>(FloorToLong(o.x)), iy = static_cast<int>(FloorToLong(o.y));
+  if (occ[at(ix, iy)]) return kSelf;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int step_x = d.x > 0 ? 1 : -1, step_y = d.y > 0 ? 1 : -1;
+  const double delta_x = d.x != 0.0 ? std::abs(1.0 / d.x) : kInf;
+  const double delta_y = d.y != 0.0 ? std::abs(1.0 / d.y) : kInf;
+  double t = 0.0;
+  for (;;) {
+    // Skip phase.
+    float dist = field.AtCells(ix, iy);
+    if (!std::isfinite(dist)) return kMiss;
+    while (dist >= 2.5f) {
+      t += static_cast<double>(dist) - 1.5;
+      const Vec2 p = o + t * d;
+      ix = static_cast<int>(FloorToLong(p.x));
+      iy = static_cast<int>(FloorToLong(p.y));
+      if (ix < 0 || iy < 0 || ix >= w || iy >= h) return kMiss;
+      dist = field.AtCells(ix, iy);
+    }
+    // DDA phase from the point at t (its cell is free: the skips keep a margin to every wall).
+    const Vec2 p = o + t * d;
+    double next_x = d.x != 0.0 ? t + (d.x > 0 ? ix + 1 - p.x : p.x - ix) * delta_x : kInf;
+    double next_y = d.y != 0.0 ? t + (d.y > 0 ? iy + 1 - p.y : p.y - iy) * delta_y : kInf;
+    while (dist < 2.5f) {
+      std::uint16_t face;
+      if (next_x < next_y) {
+        t = next_x;
+        next_x += delta_x;
+        ix += step_x;
+        if (ix < 0 || ix >= w) return kMiss;
+        face = static_cast<std::uint16_t>(step_x > 0 ? ix : ix + 1);
+      } else {
+        t = next_y;
+        next_y += delta_y;
+        iy += step_y;
+        if (iy < 0 || iy >= h) return kMiss;
+        face = static_cast<std::uint16_t>(kYAxis | (step_y > 0 ? iy : iy + 1));
+      }
+      if (occ[at(ix, iy)]) return face;
+      dist = field.AtCells(ix, iy);
+    }
+  }
+}
+
+}  // namespace
+
+RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImageParams params)
+    : params_(params),
+      width_(grid.width()),
+      height_(grid.height()),
+      lattice_w_(0),
+      lattice_h_(0),
+      resolution_(grid.resolution()),
+      bin_scale_(params.bins / kTwoPi),
+      frame_(grid),
+      exact_(grid),
+      t_limit_(2.0 * (grid.width() + grid.height())),
+      occupied_(grid.cells().size()) {
+  if (params.lattice_stride < 1 || params.bins < 2 || grid.width() >= 0x7ffe ||
+      grid.height() >= 0x7ffe) {
+    throw std::invalid_argument(
+        "RangeImageRayCaster: lattice_stride >= 1, bins >= 2 and grid sides < 32766 cells");
+  }
+  for (std::size_t i = 0; i < occupied_.size(); ++i) {
+    occupied_[i] = grid.cells()[i] == Cell::kOccupied ? 1 : 0;
+  }
+  const int s = params.lattice_stride;
+  lattice_w_ = (width_ + s - 1) / s;
+  lattice_h_ = (height_ + s - 1) / s;
+  const DistanceField field(grid);
+  const auto bins = static_cast<std::size_t>(params.bins);
+  std::vector<Vec2> dirs(bins);
+  for (std::size_t k = 0; k < bins; ++k) {
+    const double a = static_cast<double>(k) / bin_scale_;
+    dirs[k] = {std::cos(a), std::sin(a)};
+  }
+  faces_.resize(static_cast<std::size_t>(lattice_w_) * static_cast<std::size_t>(lattice_h_) * bins);
+  std::size_t e = 0;
+  for (int v = 0; v < lattice_h_; ++v) {
+    for (int u = 0; u < lattice_w_; ++u) {
+      // The block centre (clamped into the grid for a partial last block), or if its cell is
+      // occupied the centre of the block's first free cell; no free cell: kSelf.
+      std::optional<Vec2> o = Vec2{std::min(0.5 * s * (2 * u + 1), width_ - 0.5),
+                                   std::min(0.5 * s * (2 * v + 1), height_ - 0.5)};
+      if (Occupied(FloorToLong(o->x), FloorToLong(o->y))) {
+        o.reset();
+        for (int y = v * s; !o && y < std::min((v + 1) * s, height_); ++y) {
+          for (int x = u * s; !o && x < std::min((u + 1) * s, width_); ++x) {
+            if (!Occupied(x, y)) o = Vec2{x + 0.5, y + 0.5};
+          }
+        }
+      }
+      for (std::size_t k = 0; k < bins; ++k) {
+        faces_[e++] = o ? FirstFace(occupied_, field, width_, height_, *o, dirs[k]) : kSelf;
+      }
+    }
+  }
+}
+
+inline RangeImageRayCaster::Hit RangeImageRayCaster::Candidate(std::uint16_t e,
+                                                               const Ray& r) const {
+  const long line = static_cast<long>(e & 0x7fff);
+  const bool y_axis = (e & kYAxis) != 0;
+  const double o_axis = y_axis ? r.o.y : r.o.x, inv_axis = y_axis ? r.inv.y : r.inv.x;
+  const double t = (static_cast<double>(line) - o_axis) * inv_axis;
+  // Also rejects NaN (a ray parallel to the face line) and far crossings outside the grid.
+  if (!(t >= 0.0 && t <= t_limit_)) return {-1.0, false};
+  const bool up = (y_axis ? r.d.y : r.d.x) > 0.0;
+  const long beyond = up ? line : line - 1, before = up ? line - 1 : line;
+  const long along = FloorToLong(y_axis ? r.o.x + t * r.d.x : r.o.y + t * r.d.y);
+  const bool ok = y_axis ? Occupied(along, beyond) && !Occupied(along, before)
+                         : Occupied(beyond, along) && !Occupied(before, along);
+  return {t, ok};
+}
+
+double RangeImageRayCaster::Dda(const Ray& r, double t0, double t_end) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec2 p = r.o + t0 * r.d;
+  long ix = FloorToLong(p.x), iy = FloorToLong(p.y);
+  // A start outside the grid or inside a wall cannot be trusted: walk from the origin instead.
+  if (t0 > 0.0 && (!Inside(ix, iy) || Occupied(ix, iy))) {
+    t0 = 0.0;
+    p = r.o;
+    ix = FloorToLong(p.x);
+    iy = FloorToLong(p.y);
+  }
+  const long step_x = r.d.x > 0 ? 1 : -1, step_y = r.d.y > 0 ? 1 : -1;
+  const double delta_x = std::abs(r.inv.x), delta_y = std::abs(r.inv.y);
+  double next_x = r.d.x != 0.0 ? t0 + (r.d.x > 0 ? ix + 1 - p.x : p.x - ix) * delta_x : kInf;
+  double next_y = r.d.y != 0.0 ? t0 + (r.d.y > 0 ? iy + 1 - p.y : p.y - iy) * delta_y : kInf;
+  double t = t0;
+  while (Inside(ix, iy) && t <= t_end) {
+    if (Occupied(ix, iy)) return t;
+    if (next_x < next_y) {
+      t = next_x;
+      next_x += delta_x;
+      ix += step_x;
+    } else {
+      t = next_y;
+      next_y += delta_y;
+      iy += step_y;
+    }
+  }
+  return kInf;
+}
+
+double RangeImageRayCaster::RangeCells(const Ray& r, const Rows& rows, double bin_pos) const {
+  const auto bins = static_cast<std::size_t>(params_.bins);
+  std::size_t k0 = static_cast<std::size_t>(bin_pos);
+  if (k0 >= bins) k0 = bins - 1;
+  const std::size_t k1 = k0 + 1 == bins ? 0 : k0 + 1;
+  // Far from edges every bracketing stored ray saw the same face: one candidate.
+  const std::uint16_t first = rows.row[0][k0];
+  unsigned differ = first ^ rows.row[0][k1];
+  for (int q = 1; q < rows.count; ++q)
+    differ |= (first ^ rows.row[q][k0]) | (first ^ rows.row[q][k1]);
+  if (differ == 0 && first < kSelf) {
+    const Hit h = Candidate(first, r);
+    if (h.ok) return h.t;
+  }
+  // The distinct faces seen by the stored rays that bracket this one (<= 4 positions x 2 headings).
+  std::uint16_t faces[8];
+  int n = 0;
+  for (int q = 0; q < rows.count; ++q) {
+    for (const std::uint16_t e : {rows.row[q][k0], rows.row[q][k1]}) {
+      bool seen = e == kMiss;
+      for (int m = 0; m < n; ++m) seen = seen || faces[m] == e;
+      if (!seen) faces[n++] = e;
+    }
+  }
+  // Every stored ray leaves the grid: an obstacle between them would go unseen, so walk the
+  // whole ray (never happens inside a closed hall).
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (n == 0) return Dda(r, 0.0, kInf);
+  double best = kInf, nearest_failed = kInf;
+  for (int m = 0; m < n; ++m) {
+    // An accepted candidate is a true entry of the real ray into an occupied cell, so the
+    // smallest one is the range unless the first wall is seen by none of the stored rays.
+    const Hit h = Candidate(faces[m], r);
+    if (h.ok) {
+      best = std::min(best, h.t);
+    } else if (h.t >= 0.0) {
+      nearest_failed = std::min(nearest_failed, h.t);
+    }
+  }
+  if (best == kInf && nearest_failed == kInf) return Dda(r, 0.0, kInf);  // nothing ahead
+  if (nearest_failed >= best) return best;
+  // A stored ray saw a wall edge before the accepted face (or no face was accepted): walk the
+  // cells exactly around that edge, from two cells before it to three cells after.
+  const double t0 = std::max(0.0, nearest_failed - 2.0);
+  return std::min(best, Dda(r, t0, best < kInf ? nearest_failed + 3.0 : kInf));
+}
+
+RangeImageRayCaster::Rows RangeImageRayCaster::RowsAt(Vec2 o) const {
+  Rows out;
+  const long cx = FloorToLong(o.x), cy = FloorToLong(o.y);
+  // Outside the grid or inside a wall: the lattice says nothing, use the exact method.
+  if (!Inside(cx, cy) || Occupied(cx, cy)) return out;
+  const double s = params_.lattice_stride;
+  if (!params_.bracket_positions) {  // only the lattice position of o's own block
+    const std::uint16_t* row = faces_.data() + (static_cast<std::size_t>(FloorToLong(o.y / s)) *
+                                                    static_cast<std::size_t>(lattice_w_) +
+                                                static_cast<std::size_t>(FloorToLong(o.x / s))) *
+                                                   static_cast<std::size_t>(params_.bins);
+    if (row[0] != kSelf) out.row[out.count++] = row;
+    return out;
+  }
+  // The (up to) four lattice positions around o; positions in walls hold no rays.
+  const long u0 = std::clamp(FloorToLong(o.x / s - 0.5), 0L, static_cast<long>(lattice_w_ - 1));
+  const long v0 = std::clamp(FloorToLong(o.y / s - 0.5), 0L, static_cast<long>(lattice_h_ - 1));
+  const long u1 = std::min(u0 + 1, static_cast<long>(lattice_w_ - 1));
+  const long v1 = std::min(v0 + 1, static_cast<long>(lattice_h_ - 1));
+  const long us[2] = {u0, u1}, vs[2] = {v0, v1};
+  for (int b = 0; b < (v1 != v0 ? 2 : 1); ++b) {
+    for (int a = 0; a < (u1 != u0 ? 2 : 1); ++a) {
+      const std::uint16_t* row =
+          faces_.data() + (static_cast<std::size_t>(vs[b]) * static_cast<std::size_t>(lattice_w_) +
+                           static_cast<std::size_t>(us[a])) *
+                              static_cast<std::size_t>(params_.bins);
+      if (row[0] != kSelf) out.row[out.count++] = row;
+    }
+  }
+  return out;
+}
+
+double RangeImageRayCaster::Range(Vec2 origin, double angle, double max_range) const {
+  const Vec2 o = frame_.ToCells(origin);
+  const Rows rows = RowsAt(o);
+  if (rows.count == 0) return exact_.Range(origin, angle, max_range);
+  const double a = frame_.ToLocalAngle(angle);
+  const Vec2 d{std::cos(a), std::sin(a)};
+  const double cells = RangeCells({o, d, {1.0 / d.x, 1.0 / d.y}}, rows, BinPosition(a, bin_scale_));
+  const double range = cells * resolution_;
+  return range <= max_range ? range : kNoReturn;
+}
+
+std::vector<double> RangeImageRayCaster::ScanBatch(const std::vector<Pose2>& sensor_poses,
+                                                   const BeamFan& fan) const {
+  const std::size_t beams = static_cast<std::size_t>(std::max(fan.count, 0));
+  std::vector<double> out(sensor_poses.size() * beams);
+  std::vector<Vec2> unit(beams);
+  for (std::size_t j = 0; j < beams; ++j) {
+    const double b = fan.angle_min + static_cast<double>(j) * fan.angle_increment;
+    unit[j] = {std::cos(b), std::sin(b)};
+  }
+  const double bins = params_.bins, step = fan.angle_increment * bin_scale_;
+  const std::size_t span =
+      static_cast<std::size_t>(std::abs(step) * static_cast<double>(beams)) + 2;
+  Rows next = sensor_poses.empty() ? Rows{} : RowsAt(frame_.ToCells(sensor_poses[0].Translation()));
+  for (std::size_t i = 0; i < sensor_poses.size(); ++i) {
+    const Pose2& p = sensor_poses[i];
+    double* dst = out.data() + i * beams;
+    const Vec2 o = frame_.ToCells(p.Translation());
+    const Rows rows = next;
+    if (i + 1 < sensor_poses.size()) {
+      // The next pose's rows are random places in a table larger than the caches: fetch now.
+      const Pose2& q = sensor_poses[i + 1];
+      next = RowsAt(frame_.ToCells(q.Translation()));
+      const auto from = static_cast<std::size_t>(
+          BinPosition(frame_.ToLocalAngle(q.theta) + fan.angle_min, bin_scale_));
+      for (int m = 0; m < next.count; ++m) {
+        for (std::size_t b = 0; b < span; b += 32) {
+          __builtin_prefetch(next.row[m] + (from + b) % static_cast<std::size_t>(params_.bins));
+        }
+      }
+    }
+    if (rows.count == 0) {
+      for (std::size_t j = 0; j < beams; ++j) {
+        dst[j] = exact_.Range(
+            p.Translation(), p.theta + fan.angle_min + static_cast<double>(j) * fan.angle_increment,
+            fan.max_range);
+      }
+      continue;
+    }
+    const double heading = frame_.ToLocalAngle(p.theta);
+    const double c = std::cos(heading), s = std::sin(heading);
+    // Bin positions step by a constant; rounding may differ from Range()'s at a bin boundary.
+    double pos = BinPosition(heading + fan.angle_min, bin_scale_);
+    for (std::size_t j = 0; j < beams; ++j, pos += step) {
+      if (pos >= bins) pos -= bins;
+      if (pos < 0.0) pos += bins;
+      const Vec2 d{c * unit[j].x - s * unit[j].y, s * unit[j].x + c * unit[j].y};
+      const double range = RangeCells({o, d, {1.0 / d.x, 1.0 / d.y}}, rows, pos) * resolution_;
+      dst[j] = range <= fan.max_range ? range : kNoReturn;
+    }
+  }
+  return out;
+}
+
+std::size_t RangeImageRayCaster::MemoryBytes() const {
+  return faces_.size() * sizeof(std::uint16_t) + occupied_.size() + exact_.MemoryBytes();
+}
+
+}  // namespace dsloc
