@@ -45,6 +45,7 @@ add_subdirectory(robots)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(tools)
+include(DslocInstall)
 
 if(DSLOC_BUILD_TESTS)
   enable_testing()
