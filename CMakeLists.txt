@@ -1,5 +1,5 @@
 # dsloc: a deterministic 2D simulation test bench and the discrete-status localization library
-# of Lee & Chung (2006). Layers (arrows are the only allowed links, see ../shared/DESIGN.md):
+# of Lee & Chung (2006). Layers (arrows are the only allowed links; README.md, Architecture):
 #   core <- robots <- sim <- scenarios <- tools;  core <- core/io;  sim <- sim/render
 cmake_minimum_required(VERSION 3.25)
 project(dsloc VERSION 0.1.0 LANGUAGES CXX)
@@ -18,7 +18,7 @@ option(DSLOC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(DSLOC_DATASETS_DIR "${CMAKE_SOURCE_DIR}/../shared/datasets" CACHE PATH
     "Folder holding carmen/*.log.gz; tests that need it report a skip when it is missing")
 
-# Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md, Determinism).
+# Determinism: no fused multiply-add contraction, never fast-math (README.md, Determinism).
 add_compile_options(-ffp-contract=off -fno-fast-math)
 
 # Warnings from one place: every dsloc target links dsloc_warnings.

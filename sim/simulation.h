@@ -1,5 +1,5 @@
 // One simulated run: world, robot, crowd, advanced in integer ticks at a fixed physics rate with
-// sensors on fixed phases. Source: dsloc determinism rules (DESIGN.md).
+// sensors on fixed phases. Source: dsloc determinism rules (README.md, Determinism).
 #pragma once
 
 #include <cstdint>

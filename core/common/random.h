@@ -9,7 +9,7 @@ namespace dsloc {
 
 // One random stream. Streams are derived from (scenario seed, stream name) so that adding a new
 // random consumer never shifts the numbers another component sees. No std::*_distribution is used:
-// their output differs between standard libraries (DESIGN.md, Determinism).
+// their output differs between standard libraries (README.md, Determinism).
 class Rng {
  public:
   explicit Rng(std::uint64_t seed);

@@ -1,5 +1,5 @@
 // Map agreement: occupied cells matched within a neighbourhood, both ways.
-// Source: dsloc issue 5; precision/recall/F1 as in map-quality evaluations (e.g. Schwertfeger).
+// Source: core/MAPPING.md; precision/recall/F1 as in map-quality evaluations (e.g. Schwertfeger).
 #include "core/mapping/map_compare.h"
 
 #include <cmath>

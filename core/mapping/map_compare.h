@@ -1,5 +1,5 @@
 // Occupied-cell agreement of two grids (precision, recall, F1 within a tolerance) and a difference
-// image. Source: dsloc issue 5 (map comparison); grids may differ in size and origin.
+// image. Source: core/MAPPING.md (map comparison); grids may differ in size and origin.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,6 +1,6 @@
 # The localization Petri net of Lee & Chung (2006), Fig. 3 / Table II, as reconstructed in
-# DESIGN.md ("The localization Petri net"). A plain P/T net: every arc is an input, output or read
-# (self-loop) arc with a positive weight; no inhibitor arcs. Seven categories, one token each.
+# core/petri/README.md ("The localization net"). A plain P/T net: every arc is an input, output or
+# read (self-loop) arc with a positive weight; no inhibitor arcs. Seven categories, one token each.
 # Transition ids name the paper's transition, the source place and, where the paper's condition
 # is a disjunction, the place that satisfies it (t16_from_P15_with_P10). See core/petri/README.md.
 # Internal transitions are tried in the order listed: set 5, then set 7, then set 6.

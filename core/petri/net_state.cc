@@ -1,5 +1,5 @@
 // A net with its current marking and a firing log.
-// Source: dsloc design (DESIGN.md "The localization Petri net").
+// Source: the localization net of core/petri/README.md.
 #include "core/petri/net_state.h"
 
 #include <algorithm>

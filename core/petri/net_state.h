@@ -1,5 +1,5 @@
 // A net with its current marking and a firing log: the object a localizer keeps between updates.
-// Source: dsloc design (DESIGN.md "The localization Petri net"); rules in core/petri/firing.h.
+// Source: the localization net of core/petri/README.md; firing rules in core/petri/firing.h.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Tests of the CARMEN log reader: message parsing, gzip, interpolation, malformed lines, real logs.
-// Source: dsloc issue 5; logs in DSLOC_DATASETS_DIR/carmen (README.md there).
+// Source: core/MAPPING.md; logs in DSLOC_DATASETS_DIR/carmen (README.md there).
 #include "core/io/carmen_log.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The localization net of DESIGN.md: the paper's marking sequences and an exhaustive check of the
+// The localization net (core/petri/README.md): the paper's marking sequences and an exhaustive check of the
 // action rules over every situation and every starting action marking.
 #include "core/petri/localization_net.h"
 
@@ -122,7 +122,7 @@ TEST(LocalizationNet, InitialPoseIsKnownUntilTheLocalizerConfirmsIt) {
 }
 
 // Exhaustive: every situation (sets 1-4) from every starting action marking (sets 5-7) settles
-// within a few firings to the marking the action rules of DESIGN.md prescribe.
+// within a few firings to the marking the action rules of core/petri/README.md prescribe.
 TEST(LocalizationNet, ActionRulesHoldForEverySituationAndStart) {
   const LoadedPetriNet n = LoadLocalizationNet();
   int cases = 0;
