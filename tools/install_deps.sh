@@ -10,7 +10,7 @@ packages=(
   libpugixml-dev
   libosmesa6-dev
   libsqlite3-dev parallel
-  nlohmann-json3-dev
+  nlohmann-json3-dev graphviz
 )
 
 missing=()
