@@ -36,7 +36,6 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
         t.NumberOr("range_error_fraction", th.range_error_fraction, Range{0.0, 1.0, true});
     t.Finish();
   }
-  p.counts.variance_m2 = p.thresholds.variance_m2;
   if (drive == DriveType::kDifferential) {
     DiffDriveNoise n = std::get<DiffDriveNoise>(p.motion);
     if (m.Has("motion_noise")) {

@@ -1,3 +1,5 @@
 # The discrete-status localizer: the filter, the status measures and the Petri net together.
-dsloc_library(dsloc_localizer SOURCES discrete_status_localizer.cc
+dsloc_library(dsloc_localizer
+              SOURCES discrete_status_localizer.cc localizer_places.cc lost_detector.cc
+                      scan_informed_spread.cc
               PUBLIC dsloc_filter dsloc_status dsloc_petri)

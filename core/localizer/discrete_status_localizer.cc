@@ -7,10 +7,10 @@
 #include <limits>
 #include <numbers>
 
-#include "core/petri/localization_net.h"
-#include "core/filter/resampling.h"
 #include "core/filter/sample_init.h"
 #include "core/filter/sample_mode.h"
+#include "core/localizer/scan_informed_spread.h"
+#include "core/petri/localization_net.h"
 #include "core/status/status_measures.h"
 
 namespace dsloc {
@@ -21,27 +21,38 @@ LaserScan EvenlySpreadBeams(const LaserScan& scan, int beams) {
   const int n = static_cast<int>(scan.ranges.size());
   if (beams <= 0 || beams >= n) return scan;
   const int step = (n - 1 + beams - 2) / std::max(1, beams - 1);  // rounded up: <= beams kept
-  LaserScan out = scan;
-  out.angle_increment = scan.angle_increment * step;
-  out.ranges.clear();
+  LaserScan out{scan.angle_min, scan.angle_increment * step, scan.range_min, scan.range_max, {}};
+  out.ranges.reserve(static_cast<std::size_t>((n + step - 1) / step));
   for (int i = 0; i < n; i += step) out.ranges.push_back(scan.ranges[static_cast<std::size_t>(i)]);
   return out;
 }
 
-BeamFan FanOf(const LaserScan& scan) {
-  return {scan.angle_min, scan.angle_increment, static_cast<int>(scan.ranges.size()),
-          scan.range_max};
-}
-
 // The observation the filter update scores: `full` with only `beams` evenly spread beams.
 Observation UpdateObservation(const Observation& full, int beams) {
-  Observation obs = full;
-  obs.scan = EvenlySpreadBeams(full.scan, beams);
+  Observation obs{EvenlySpreadBeams(full.scan, beams), {}, full.lines};
   obs.fan = FanOf(obs.scan);
   return obs;
 }
 
 }  // namespace
+
+FilterParams FilterParamsOf(const LocalizerParams& p) {
+  FilterParams f;
+  f.counts = p.counts;
+  f.laser_in_base = p.laser_in_base;
+  f.variance_threshold_m2 = p.thresholds.variance_m2;
+  f.resample_ess_fraction = p.resample_ess_fraction;
+  f.roughening_xy = p.roughening_xy;
+  f.roughening_theta = p.roughening_theta;
+  f.augmented_alpha_slow = p.augmented_alpha_slow;
+  f.augmented_alpha_fast = p.augmented_alpha_fast;
+  return f;
+}
+
+LostDetectorParams LostDetectorParamsOf(const LocalizerParams& p) {
+  return {p.lost_after_updates, p.lost_after_skipped_scans, p.inconsistent_long_percent,
+          p.lost_long_percent};
+}
 
 const char* ToString(SensorUpdate u) {
   switch (u) {
@@ -82,7 +93,9 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
       caster_(MakeRayCaster(params.ray_caster, map_)),
       exact_caster_(MakeRayCaster("exact", map_)),
       net_(std::move(net), std::move(initial)),
-      filter_(FilterParams{params.counts, params.laser_in_base}),
+      places_(ResolveLocalizerPlaces(net_.net())),
+      filter_(FilterParamsOf(params)),
+      lost_(LostDetectorParamsOf(params)),
       motion_rng_(Rng::Stream(seed, "localizer/motion")),
       resample_rng_(Rng::Stream(seed, "localizer/resample")),
       init_rng_(Rng::Stream(seed, "localizer/init")) {
@@ -91,9 +104,9 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
   if (features_) risf_asf_ = MakeSimilarity("risf+asf", ctx, params.similarity);
   if (initial_pose) {
     filter_.SetSamples(InitGaussian(*initial_pose, params.initial_sd_xy, params.initial_sd_theta,
-                                    params.counts.local_samples, init_rng_));
+                                    params.counts.local_samples, init_rng_),
+                       *initial_pose);
     dead_reckoning_ = initial_pose;
-    best_ = initial_pose;
     net_.HandleEvent(net_event::kInitialPose);
   } else {
     filter_.SetSamples(InitUniformFree(map_, params.counts.global_samples, init_rng_));
@@ -122,87 +135,16 @@ bool DiscreteStatusLocalizer::DueForUpdate(const Pose2& odometry) const {
          scans_since_update_ + 1 >= params_.update_every_scans;
 }
 
-// eq. (1): w_i <- eta w_i p(o | s_i, m), then low-variance resampling when the effective sample
-// size is low or the adaptive sample count changes; resampled samples are roughened.
-bool DiscreteStatusLocalizer::WeighAndResample(const Observation& obs, const Similarity& sim) {
-  SampleSet samples = filter_.samples();
-  const std::vector<double> scores = sim.Score(obs, filter_.SensorPoses());
-  std::vector<double> combined(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) combined[i] = samples[i].weight * scores[i];
-  const NormalizedWeights w = Normalize(combined);
-  if (!w.degenerate && !samples.empty()) {
-    const auto top = std::max_element(w.weights.begin(), w.weights.end());  // first on ties
-    best_ = samples[static_cast<std::size_t>(top - w.weights.begin())].pose;
-  }
-  double mean_score = 0.0;
-  for (double v : scores) mean_score += std::isfinite(v) && v > 0.0 ? v : 0.0;
-  mean_score /= std::max<std::size_t>(1, scores.size());
-  const bool augmented = params_.augmented_alpha_slow > 0.0 && params_.augmented_alpha_fast > 0.0;
-  if (augmented) {
-    w_slow_ = w_slow_ == 0.0 ? mean_score
-                             : w_slow_ + params_.augmented_alpha_slow * (mean_score - w_slow_);
-    w_fast_ = w_fast_ == 0.0 ? mean_score
-                             : w_fast_ + params_.augmented_alpha_fast * (mean_score - w_fast_);
-  }
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].weight = w.weights[i];
-  filter_.SetSamples(samples);
-  const double n = static_cast<double>(samples.size());
-  const int wanted = AdaptiveSampleCount(SampleVariance(samples), params_.counts);
-  if (EffectiveSampleSize(w.weights) >= params_.resample_ess_fraction * n &&
-      wanted == static_cast<int>(samples.size())) {
-    return w.degenerate;
-  }
-  filter_.Resample(resample_rng_);
-  const double random_fraction =
-      augmented && w_slow_ > 0.0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
-  const int random_count =
-      static_cast<int>(std::floor(random_fraction * static_cast<double>(filter_.samples().size())));
-  if (random_count > 0) {
-    SampleSet mixed = filter_.samples();
-    const SampleSet fresh = Spread(random_count, obs);
-    std::copy(fresh.begin(), fresh.end(), mixed.end() - random_count);
-    for (Sample& q : mixed) q.weight = 1.0 / static_cast<double>(mixed.size());
-    filter_.SetSamples(std::move(mixed));
-  }
-  if (params_.roughening_xy > 0.0 || params_.roughening_theta > 0.0) {
-    // While the estimate is not reliable (P8) the jitter grows by `unreliable_roughening`, so a
-    // cloud that collapsed next to the true pose can still creep onto it.
-    const double k = net_.Has("P8") ? params_.unreliable_roughening : 1.0;
-    SampleSet rough = filter_.samples();
-    for (Sample& q : rough) {
-      q.pose = {
-          q.pose.x + resample_rng_.Normal(0.0, k * params_.roughening_xy),
-          q.pose.y + resample_rng_.Normal(0.0, k * params_.roughening_xy),
-          NormalizeAngle(q.pose.theta + resample_rng_.Normal(0.0, k * params_.roughening_theta))};
-    }
-    filter_.SetSamples(std::move(rough));
-  }
-  return w.degenerate;
-}
-
-// n samples for a global (re-)search. With spread_candidates k > 1: k n poses uniform over free
-// space, weighed by this scan (RISF) and resampled to n, i.e. the first update of a k-times larger
-// uniform sample set (sampling importance resampling); the weights are then uniform again.
+// n samples for a global (re-)search (spread_candidates k: SIR from k n uniform poses).
 SampleSet DiscreteStatusLocalizer::Spread(int n, const Observation& obs) {
-  const int k = std::max(1, params_.spread_candidates);
-  if (k == 1 || n < 1) return InitUniformFree(map_, std::max(1, n), init_rng_);
-  SampleSet pool = InitUniformFree(map_, k * n, init_rng_);
-  std::vector<Pose2> sensor;
-  sensor.reserve(pool.size());
-  for (const Sample& q : pool) sensor.push_back(filter_.SensorPose(q.pose));
-  const NormalizedWeights w = Normalize(risf_->Score(obs, sensor));
-  for (std::size_t i = 0; i < pool.size(); ++i) pool[i].weight = w.weights[i];
-  SampleSet out = LowVarianceResample(pool, n, init_rng_);
-  for (Sample& q : out) q.weight = 1.0 / static_cast<double>(out.size());
-  return out;
+  return ScanInformedSpread({map_, *risf_, params_.laser_in_base, params_.spread_candidates}, n,
+                            obs, init_rng_);
 }
 
 void DiscreteStatusLocalizer::Respread(const Observation& obs) {
-  filter_.SetSamples(Spread(params_.counts.global_samples, obs));
-  best_.reset();
-  w_slow_ = w_fast_ = 0.0;
-  lost_count_ = 0;
-  stalled_count_ = 0;
+  filter_.SetSamples(Spread(params_.counts.global_samples, obs));  // no best sample yet
+  filter_.ResetScoreAverages();
+  lost_.Reset();
   updated_at_odometry_.reset();
 }
 
@@ -212,9 +154,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // Prediction: move every sample (and the dead-reckoning pose) by the odometry increment.
   if (last_odometry_) {
     filter_.Predict(*last_odometry_, odometry, params_.motion, motion_rng_);
-    const Pose2 increment = Between(*last_odometry_, odometry);
-    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * increment;
-    if (best_) best_ = *best_ * increment;
+    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * Between(*last_odometry_, odometry);
   }
   last_odometry_ = odometry;
 
@@ -227,27 +167,24 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   Observation full{scan, FanOf(scan), {}};
   if (features_) full.lines = ExtractScanLines(scan, params_.hough);
   const double res_deg = std::abs(scan.angle_increment) * 180.0 / std::numbers::pi;
-  step.status.polygonal = IsPolygonal(features_.has_value(), full.lines, res_deg, params_.hough);
-  FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
-  step.status.corruption_percent = std::numeric_limits<double>::quiet_NaN();
+  const bool polygonal = IsPolygonal(features_.has_value(), full.lines, res_deg, params_.hough);
+  // No position, no evidence of people: NaN > threshold is false, so the environment counts as
+  // static again (t3); otherwise the net would skip every update (P11) and never find the robot.
+  constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  double corruption = kUnknown;
   if (dead_reckoning_) {
     const std::vector<double> ref = ReferenceRanges(*dead_reckoning_, scan);
-    step.status.corruption_percent =
-        CorruptionPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
-    step.status.dynamic = step.status.corruption_percent > th.corruption_percent;
-    FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
-  } else {
-    // No position, no evidence of people: the environment counts as static again (t3), or the
-    // net would skip every update (P11) and never find the robot.
-    step.status.dynamic = false;
-    FireSituation(net_event::kDynamic, net_event::kStatic, false);
+    corruption = CorruptionPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
   }
+  step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);
+  FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
+  FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
-  step.update = net_.Has("P9")    ? SensorUpdate::kRisfAsf
-                : net_.Has("P10") ? SensorUpdate::kRisf
-                                  : SensorUpdate::kSkip;
+  step.update = Marked(places_.risf_asf) ? SensorUpdate::kRisfAsf
+                : Marked(places_.risf)   ? SensorUpdate::kRisf
+                                         : SensorUpdate::kSkip;
   if (!params_.status_switching) step.update = SensorUpdate::kRisf;
   if (step.update == SensorUpdate::kRisfAsf && !risf_asf_) step.update = SensorUpdate::kRisf;
   if (step.update != SensorUpdate::kSkip && DueForUpdate(odometry)) {
@@ -257,10 +194,14 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       // The first update of a global start: the uniform samples are drawn again from the
       // larger, scan-weighed pool (see Spread).
       filter_.SetSamples(Spread(static_cast<int>(filter_.samples().size()), obs));
-      best_.reset();
       spread_pending_ = false;
     } else {
-      step.degenerate = WeighAndResample(obs, sim);
+      // eq. (1) and the resampling after it; Augmented MCL's random samples come from Spread.
+      // While the estimate is not reliable (P8) the roughening grows by `unreliable_roughening`,
+      // so a cloud that collapsed next to the true pose can still creep onto it.
+      const double roughening = Marked(places_.unreliable) ? params_.unreliable_roughening : 1.0;
+      filter_.Update(
+          obs, sim, resample_rng_, [this, &obs](int n) { return Spread(n, obs); }, roughening);
     }
     updated_at_odometry_ = odometry;
     scans_since_update_ = 0;
@@ -276,14 +217,14 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   LaserScan best_informative;
   auto measure_after_update = [&] {
     // Equal weights (a fresh spread) carry the probability in the samples' density alone.
-    step.best = ModeEstimate(filter_.samples(), best_ ? *best_ : ModeSample(filter_.samples()));
-    step.status.variance_m2 = SampleVariance(filter_.samples());
+    const SampleSet& samples = filter_.samples();
+    step.best = ModeEstimate(samples, filter_.best() ? *filter_.best() : ModeSample(samples));
     best_ref = ReferenceRanges(step.best, scan);
     best_informative = InformativeBeams(scan, best_ref);
-    step.status.reliability_percent =
-        ReliabilityPercent(best_informative, best_ref, th.range_error_fraction);
-    step.status.global = step.status.variance_m2 > th.variance_m2;
-    step.status.reliable = step.status.reliability_percent >= th.reliability_percent;
+    step.status =
+        EvaluateStatus(SampleVariance(samples),
+                       ReliabilityPercent(best_informative, best_ref, th.range_error_fraction),
+                       step.status.corruption_percent, step.status.polygonal, th);
     FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
     FireSituation(net_event::kReliable, net_event::kNotReliable, step.status.reliable);
     net_.Settle();
@@ -295,31 +236,20 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // robot is lost (kidnapped, or converged on a look-alike place); spread the samples again so
   // the net returns to P6/P17.
   step.long_percent = LongerPercent(best_informative, best_ref, th.range_error_fraction);
-  const bool inconsistent = step.long_percent > params_.inconsistent_long_percent;
-  // Unreliable (P8) and static or inconsistent, or so inconsistent that reliability does not
-  // matter: a look-alike place (often the 180-degree twin) explains most beams but lengthens some.
-  const bool very_inconsistent = step.long_percent > params_.lost_long_percent;
-  const bool lost_now =
-      net_.Has("P5") && (very_inconsistent || (net_.Has("P8") && (net_.Has("P3") || inconsistent)));
-  lost_count_ = lost_now ? lost_count_ + 1 : 0;
-  // Skipping (P11) keeps the marking as it is: a wrong estimate that makes a static scene look
-  // dynamic (most beams shorter than it predicts, as with people) would never be corrected. A
-  // crowd moves on; a scene that stays "dynamic" this long while unreliable is taken as lost.
-  const bool stalled = net_.Has("P5") && net_.Has("P8") && net_.Has("P11");
-  stalled_count_ = stalled ? stalled_count_ + 1 : 0;
-  if ((params_.lost_after_updates > 0 && lost_count_ >= params_.lost_after_updates) ||
-      (params_.lost_after_skipped_scans > 0 &&
-       stalled_count_ >= params_.lost_after_skipped_scans)) {
+  const LostEvidence evidence{Marked(places_.local), Marked(places_.unreliable),
+                              Marked(places_.static_scene), Marked(places_.skip),
+                              step.long_percent};
+  if (lost_.Observe(evidence)) {
     Respread(UpdateObservation(full, params_.update_beams));
     step.respread = true;
     measure_after_update();
   }
 
   // Set 7: where the robot position comes from.
-  step.source = net_.Has("P16")   ? PositionSource::kLocalizer
-                : net_.Has("P15") ? PositionSource::kOdometry
-                : net_.Has("P14") ? PositionSource::kInitial
-                                  : PositionSource::kUnknown;
+  step.source = Marked(places_.from_localizer)  ? PositionSource::kLocalizer
+                : Marked(places_.from_odometry) ? PositionSource::kOdometry
+                : Marked(places_.from_initial)  ? PositionSource::kInitial
+                                                : PositionSource::kUnknown;
   if (!params_.status_switching) step.source = PositionSource::kLocalizer;
   switch (step.source) {
     case PositionSource::kLocalizer:
@@ -332,7 +262,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       break;  // P14 / P15: keep integrating odometry from the last known position
   }
   step.position = dead_reckoning_;
-  step.behaviour = net_.Has("P12") ? Behaviour::kPathTracking : Behaviour::kRandomMotion;
+  step.behaviour =
+      Marked(places_.path_tracking) ? Behaviour::kPathTracking : Behaviour::kRandomMotion;
   step.samples = static_cast<int>(filter_.samples().size());
   step.marking = net_.marking().MarkedPlaces(net_.net());
   return step;

@@ -1,7 +1,5 @@
-// The integrated discrete-status localizer: after every scan it computes the status measures,
-// fires the situation events t1-t8 of the localization Petri net, settles t9-t17, and lets the
-// marking choose the sensor update (P9/P10/P11), the behaviour (P12/P13) and the position source
-// (P14-P17). Source: Lee & Chung (2006) Sec. III, Figs. 2-3; DESIGN.md (reconstructed net).
+// The discrete-status localizer: status measures -> net events t1-t8 -> the marking picks the
+// update, behaviour and position source. Source: Lee & Chung (2006) Sec. III, Figs. 2-3.
 #pragma once
 
 #include <memory>
@@ -9,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "core/common/random.h"
 #include "core/features/feature_map.h"
 #include "core/localizer/localizer_params.h"
+#include "core/localizer/localizer_places.h"
+#include "core/localizer/lost_detector.h"
 #include "core/map/occupancy_grid.h"
 #include "core/petri/net_state.h"
-#include "core/common/random.h"
 #include "core/raycast/ray_caster.h"
 
 namespace dsloc {
@@ -32,7 +32,6 @@ struct LocalizerStep {
   Pose2 best;                     // the estimate: the highest-weight sample's neighbourhood mean
   int samples = 0;
   bool respread = false;      // the lost detector spread the samples again
-  bool degenerate = false;    // every likelihood was unusable
   double long_percent = 0.0;  // beams reading > 10 % longer than the best sample predicts
 };
 
@@ -40,7 +39,9 @@ class DiscreteStatusLocalizer {
  public:
   // `net`/`initial` is the localization net (core/io LoadLocalizationNet() gives the built-in
   // one). Without `initial_pose` the samples start uniform over free space (P17); with it they
-  // start around it and t14 (InitialPose) puts the position token in P14.
+  // start around it and t14 (InitialPose) puts the position token in P14. Throws
+  // std::invalid_argument naming a place or event of localization_net.h the net lacks, or an
+  // out-of-range filter or lost-detector parameter.
   DiscreteStatusLocalizer(const OccupancyGrid& map, std::optional<FeatureMap> features,
                           PetriNet net, Marking initial, const LocalizerParams& params,
                           std::uint64_t seed, std::optional<Pose2> initial_pose = std::nullopt);
@@ -56,11 +57,11 @@ class DiscreteStatusLocalizer {
   std::vector<double> ReferenceRanges(const Pose2& base, const LaserScan& scan) const;
 
  private:
+  bool Marked(int place) const { return net_.marking()[place] > 0; }
   void FireSituation(std::string_view yes, std::string_view no, bool condition);
   SampleSet Spread(int n, const Observation& obs);
   void Respread(const Observation& obs);
   bool DueForUpdate(const Pose2& odometry) const;
-  bool WeighAndResample(const Observation& obs, const Similarity& sim);
 
   OccupancyGrid map_;
   std::optional<FeatureMap> features_;
@@ -70,22 +71,23 @@ class DiscreteStatusLocalizer {
   std::unique_ptr<Similarity> risf_;
   std::unique_ptr<Similarity> risf_asf_;
   NetState net_;
+  LocalizerPlaces places_;  // the places read, resolved once
   ParticleFilter filter_;
+  LostDetector lost_;
   Rng motion_rng_;
   Rng resample_rng_;
   Rng init_rng_;
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
-  // The paper's estimate: the highest-weight sample at the last weighting (resampling then makes
-  // every weight equal), moved by the odometry since, as dead reckoning is; none after a spread.
-  std::optional<Pose2> best_;
-  int lost_count_ = 0;
-  int stalled_count_ = 0;               // consecutive scans in P5, P8 and P11
-  bool spread_pending_ = false;         // a global start whose first update draws from the scan
-  double w_slow_ = 0.0, w_fast_ = 0.0;  // Augmented MCL score averages
+  bool spread_pending_ = false;          // a global start whose first update draws from the scan
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
 };
+
+// The filter's and the lost detector's parameters as the localizer configures them (the filter's
+// variance threshold is the status threshold thresholds.variance_m2).
+FilterParams FilterParamsOf(const LocalizerParams& p);
+LostDetectorParams LostDetectorParamsOf(const LocalizerParams& p);
 
 const char* ToString(SensorUpdate u);
 const char* ToString(Behaviour b);

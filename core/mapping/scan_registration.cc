@@ -176,11 +176,7 @@ RegistrationResult ScanRegistrar::RegisterByRisf(const Pose2& predicted,
   out.pose = predicted;
   const LaserScan m =
       MatchScan(scan, std::max(p_.beam_stride, 1), p_.max_range, 0.5 * p_.resolution);
-  const Observation obs = p_.use_asf ? MakeObservation(m)
-                                     : Observation{m,
-                                                   {m.angle_min, m.angle_increment,
-                                                    static_cast<int>(m.ranges.size()), m.range_max},
-                                                   {}};
+  const Observation obs = p_.use_asf ? MakeObservation(m) : Observation{m, FanOf(m), {}};
   Pose2 best = predicted;
   double step = p_.initial_step_xy, step_t = p_.initial_step_theta;
   for (int level = 0; level < p_.levels; ++level) {

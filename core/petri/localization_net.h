@@ -1,5 +1,5 @@
-// The localization net of Lee & Chung (2006) Fig. 3 / Table II: embedded YAML text and event names.
-// Source: core/petri/localization_net.yaml (embedded at build time); DESIGN.md reconstruction.
+// The localization net of Lee & Chung (2006): its embedded YAML text, event and place names.
+// Source: the paper's Fig. 3 / Table II, as reconstructed in core/petri/localization_net.yaml.
 #pragma once
 
 #include <string_view>
@@ -25,5 +25,19 @@ inline constexpr std::string_view kReliable = "Rel";             // t7: P8 -> P7
 inline constexpr std::string_view kNotReliable = "Nrel";         // t8: P7 -> P8
 inline constexpr std::string_view kInitialPose = "InitialPose";  // t14: P15/P16/P17 -> P14
 }  // namespace net_event
+
+// Places of the localization net the localizer reads (Fig. 3 / Table II).
+namespace net_place {
+inline constexpr std::string_view kStatic = "P3";          // set 2: static environment
+inline constexpr std::string_view kLocalTracking = "P5";   // set 3: local tracking
+inline constexpr std::string_view kUnreliable = "P8";      // set 4: estimate not reliable
+inline constexpr std::string_view kRisfAsfUpdate = "P9";   // set 5: RISF+ASF update
+inline constexpr std::string_view kRisfUpdate = "P10";     // set 5: RISF update
+inline constexpr std::string_view kSkipUpdate = "P11";     // set 5: prediction only
+inline constexpr std::string_view kPathTracking = "P12";   // set 6: planned path tracking
+inline constexpr std::string_view kFromInitial = "P14";    // set 7: position from initial setting
+inline constexpr std::string_view kFromOdometry = "P15";   // set 7: position from odometry
+inline constexpr std::string_view kFromLocalizer = "P16";  // set 7: position from localizer
+}  // namespace net_place
 
 }  // namespace dsloc

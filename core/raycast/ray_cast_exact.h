@@ -2,6 +2,7 @@
 // Source: Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (Eurographics 1987).
 #pragma once
 
+#include "core/raycast/internal/occupancy_mask.h"
 #include "core/raycast/ray_caster.h"
 
 namespace dsloc {
@@ -13,13 +14,12 @@ class ExactRayCaster final : public RayCaster {
   explicit ExactRayCaster(const OccupancyGrid& grid);
   std::string_view name() const override { return "exact"; }
   double Range(Vec2 origin, double angle, double max_range) const override;
-  std::size_t MemoryBytes() const override { return occupied_.size(); }
+  std::size_t MemoryBytes() const override { return mask_.MemoryBytes(); }
 
  private:
-  int width_, height_;
   double resolution_;
   GridFrame frame_;
-  std::vector<std::uint8_t> occupied_;  // 1 = occupied, row-major like the grid
+  raycast_internal::OccupancyMask mask_;
 };
 
 }  // namespace dsloc

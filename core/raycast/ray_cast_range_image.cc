@@ -9,8 +9,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/map/distance_field.h"
 #include "core/common/laser_scan.h"
+#include "core/map/distance_field.h"
+#include "core/raycast/internal/grid_walk.h"
 
 namespace dsloc {
 namespace {
@@ -36,17 +37,11 @@ long FloorToLong(double x) {
 // from the nearest occupied centre is at least D - sqrt(2) from every occupied cell, so a step of
 // D - 1.5 (>= 1 cell when D >= 2.5) cannot jump over one; near walls it walks cell by cell (DDA),
 // which is exact.
-std::uint16_t FirstFace(const std::vector<std::uint8_t>& occ, const DistanceField& field, int w,
-                        int h, Vec2 o, Vec2 d) {
-  const auto at = [w](int x, int y) {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
-  };
+std::uint16_t FirstFace(const raycast_internal::OccupancyMask& occ, const DistanceField& field,
+                        Vec2 o, Vec2 d) {
+  const int w = occ.width(), h = occ.height();
   int ix = static_cast<int>(FloorToLong(o.x)), iy = static_cast<int>(FloorToLong(o.y));
-  if (occ[at(ix, iy)]) return kSelf;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int step_x = d.x > 0 ? 1 : -1, step_y = d.y > 0 ? 1 : -1;
-  const double delta_x = d.x != 0.0 ? std::abs(1.0 / d.x) : kInf;
-  const double delta_y = d.y != 0.0 ? std::abs(1.0 / d.y) : kInf;
+  if (occ.At(ix, iy)) return kSelf;
   double t = 0.0;
   for (;;) {
     // Skip phase.
@@ -60,26 +55,19 @@ std::uint16_t FirstFace(const std::vector<std::uint8_t>& occ, const DistanceFiel
       if (ix < 0 || iy < 0 || ix >= w || iy >= h) return kMiss;
       dist = field.AtCells(ix, iy);
     }
-    // DDA phase from the point at t (its cell is free: the skips keep a margin to every wall).
-    const Vec2 p = o + t * d;
-    double next_x = d.x != 0.0 ? t + (d.x > 0 ? ix + 1 - p.x : p.x - ix) * delta_x : kInf;
-    double next_y = d.y != 0.0 ? t + (d.y > 0 ? iy + 1 - p.y : p.y - iy) * delta_y : kInf;
+    // Grid-walk phase from the point at t (its cell is free: the skips keep a margin to every
+    // wall).
+    raycast_internal::GridWalk walk(o + t * d, d, t, ix, iy);
     while (dist < 2.5f) {
-      std::uint16_t face;
-      if (next_x < next_y) {
-        t = next_x;
-        next_x += delta_x;
-        ix += step_x;
-        if (ix < 0 || ix >= w) return kMiss;
-        face = static_cast<std::uint16_t>(step_x > 0 ? ix : ix + 1);
-      } else {
-        t = next_y;
-        next_y += delta_y;
-        iy += step_y;
-        if (iy < 0 || iy >= h) return kMiss;
-        face = static_cast<std::uint16_t>(kYAxis | (step_y > 0 ? iy : iy + 1));
-      }
-      if (occ[at(ix, iy)]) return face;
+      const bool x_face = walk.Step();
+      ix = static_cast<int>(walk.ix());
+      iy = static_cast<int>(walk.iy());
+      t = walk.t();
+      if (!occ.Inside(ix, iy)) return kMiss;
+      const std::uint16_t face =
+          x_face ? static_cast<std::uint16_t>(walk.step_x() > 0 ? ix : ix + 1)
+                 : static_cast<std::uint16_t>(kYAxis | (walk.step_y() > 0 ? iy : iy + 1));
+      if (occ.At(ix, iy)) return face;
       dist = field.AtCells(ix, iy);
     }
   }
@@ -98,14 +86,11 @@ RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImagePa
       frame_(grid),
       exact_(grid),
       t_limit_(2.0 * (grid.width() + grid.height())),
-      occupied_(grid.cells().size()) {
+      mask_(grid) {
   if (params.lattice_stride < 1 || params.bins < 2 || grid.width() >= 0x7ffe ||
       grid.height() >= 0x7ffe) {
     throw std::invalid_argument(
         "RangeImageRayCaster: lattice_stride >= 1, bins >= 2 and grid sides < 32766 cells");
-  }
-  for (std::size_t i = 0; i < occupied_.size(); ++i) {
-    occupied_[i] = grid.cells()[i] == Cell::kOccupied ? 1 : 0;
   }
   const int s = params.lattice_stride;
   lattice_w_ = (width_ + s - 1) / s;
@@ -134,7 +119,7 @@ RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImagePa
         }
       }
       for (std::size_t k = 0; k < bins; ++k) {
-        faces_[e++] = o ? FirstFace(occupied_, field, width_, height_, *o, dirs[k]) : kSelf;
+        faces_[e++] = o ? FirstFace(mask_, field, *o, dirs[k]) : kSelf;
       }
     }
   }
@@ -157,7 +142,6 @@ inline RangeImageRayCaster::Hit RangeImageRayCaster::Candidate(std::uint16_t e,
 }
 
 double RangeImageRayCaster::Dda(const Ray& r, double t0, double t_end) const {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   Vec2 p = r.o + t0 * r.d;
   long ix = FloorToLong(p.x), iy = FloorToLong(p.y);
   // A start outside the grid or inside a wall cannot be trusted: walk from the origin instead.
@@ -167,24 +151,12 @@ double RangeImageRayCaster::Dda(const Ray& r, double t0, double t_end) const {
     ix = FloorToLong(p.x);
     iy = FloorToLong(p.y);
   }
-  const long step_x = r.d.x > 0 ? 1 : -1, step_y = r.d.y > 0 ? 1 : -1;
-  const double delta_x = std::abs(r.inv.x), delta_y = std::abs(r.inv.y);
-  double next_x = r.d.x != 0.0 ? t0 + (r.d.x > 0 ? ix + 1 - p.x : p.x - ix) * delta_x : kInf;
-  double next_y = r.d.y != 0.0 ? t0 + (r.d.y > 0 ? iy + 1 - p.y : p.y - iy) * delta_y : kInf;
-  double t = t0;
-  while (Inside(ix, iy) && t <= t_end) {
-    if (Occupied(ix, iy)) return t;
-    if (next_x < next_y) {
-      t = next_x;
-      next_x += delta_x;
-      ix += step_x;
-    } else {
-      t = next_y;
-      next_y += delta_y;
-      iy += step_y;
-    }
+  raycast_internal::GridWalk walk(p, r.d, t0, ix, iy);
+  while (Inside(walk.ix(), walk.iy()) && walk.t() <= t_end) {
+    if (mask_.At(walk.ix(), walk.iy())) return walk.t();
+    walk.Step();
   }
-  return kInf;
+  return std::numeric_limits<double>::infinity();
 }
 
 double RangeImageRayCaster::RangeCells(const Ray& r, const Rows& rows, double bin_pos) const {
@@ -331,7 +303,7 @@ std::vector<double> RangeImageRayCaster::ScanBatch(const std::vector<Pose2>& sen
 }
 
 std::size_t RangeImageRayCaster::MemoryBytes() const {
-  return faces_.size() * sizeof(std::uint16_t) + occupied_.size() + exact_.MemoryBytes();
+  return faces_.size() * sizeof(std::uint16_t) + mask_.MemoryBytes() + exact_.MemoryBytes();
 }
 
 }  // namespace dsloc

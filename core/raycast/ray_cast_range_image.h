@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/raycast/internal/occupancy_mask.h"
 #include "core/raycast/ray_cast_exact.h"
 #include "core/raycast/ray_caster.h"
 
@@ -72,15 +73,8 @@ class RangeImageRayCaster final : public RayCaster {
   // Exact cell walk from parameter t0 (from 0 if t0's cell is not free) to the first occupied
   // cell; +inf if none is entered up to t_end or inside the grid.
   double Dda(const Ray& r, double t0, double t_end) const;
-  bool Inside(long x, long y) const {
-    return static_cast<unsigned long>(x) < static_cast<unsigned long>(width_) &&
-           static_cast<unsigned long>(y) < static_cast<unsigned long>(height_);
-  }
-  bool Occupied(long x, long y) const {
-    return Inside(x, y) &&
-           occupied_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                     static_cast<std::size_t>(x)] != 0;
-  }
+  bool Inside(long x, long y) const { return mask_.Inside(x, y); }
+  bool Occupied(long x, long y) const { return mask_.Occupied(x, y); }
 
   RangeImageParams params_;
   int width_, height_;
@@ -90,7 +84,7 @@ class RangeImageRayCaster final : public RayCaster {
   GridFrame frame_;
   ExactRayCaster exact_;
   double t_limit_;  // cells; a face line crossed farther away lies outside the grid
-  std::vector<std::uint8_t> occupied_;
+  raycast_internal::OccupancyMask mask_;
   std::vector<std::uint16_t> faces_;  // [(v * lattice_w_ + u) * bins + k]
 };
 

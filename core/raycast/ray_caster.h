@@ -11,8 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/map/occupancy_grid.h"
+#include "core/common/laser_scan.h"
 #include "core/common/pose2.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 
@@ -23,6 +24,12 @@ struct BeamFan {
   int count = 0;
   double max_range = 0.0;  // m
 };
+
+// The beams of `scan`: its angles, its beam count and its range_max.
+inline BeamFan FanOf(const LaserScan& scan) {
+  return {scan.angle_min, scan.angle_increment, static_cast<int>(scan.ranges.size()),
+          scan.range_max};
+}
 
 // Common semantics of every method: a ray stops at the first occupied cell (free and unknown cells
 // are transparent, the space outside the grid is empty); the range is the distance from the

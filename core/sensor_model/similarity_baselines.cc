@@ -82,11 +82,7 @@ std::vector<double> WeightedSum::Score(const Observation& obs,
 }
 
 Observation MakeObservation(const LaserScan& scan, const HoughParams& hough) {
-  Observation o{
-      scan,
-      {scan.angle_min, scan.angle_increment, static_cast<int>(scan.ranges.size()), scan.range_max},
-      ExtractScanLines(scan, hough)};
-  return o;
+  return {scan, FanOf(scan), ExtractScanLines(scan, hough)};
 }
 
 std::unique_ptr<Similarity> MakeSimilarity(std::string_view name, const MapContext& ctx,

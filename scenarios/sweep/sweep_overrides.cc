@@ -93,7 +93,6 @@ OverrideResult ApplyOverride(RunScenario s, const std::string& name, double v) {
     p.thresholds.reliability_percent = v;
   } else if (name == "thresholds.variance_m2") {
     p.thresholds.variance_m2 = v;
-    p.counts.variance_m2 = v;  // the loader keeps the two equal
   } else if (name == "thresholds.range_error_fraction") {
     p.thresholds.range_error_fraction = v;
   } else if (name == "samples.global") {

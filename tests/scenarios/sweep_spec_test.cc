@@ -87,7 +87,7 @@ TEST(SweepOverrides, SetTheScenarioFields) {
     return r.scenario;
   };
   EXPECT_EQ(with("thresholds.corruption_percent", 35).localizer.thresholds.corruption_percent, 35);
-  EXPECT_EQ(with("thresholds.variance_m2", 12).localizer.counts.variance_m2, 12);
+  EXPECT_EQ(with("thresholds.variance_m2", 12).localizer.thresholds.variance_m2, 12);
   EXPECT_EQ(with("samples.global", 321).localizer.counts.global_samples, 321);
   EXPECT_EQ(with("laser.noise_sd", 0.04).sim.config.robot.lasers.front().noise_sd, 0.04);
   EXPECT_EQ(with("odometry.wheel_base_scale", 1.02).sim.config.robot.odometry.wheel_base_scale,

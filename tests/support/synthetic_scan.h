@@ -22,10 +22,6 @@ inline LaserScan PaperScanGeometry() {
   return s;
 }
 
-inline BeamFan FanOf(const LaserScan& s) {
-  return {s.angle_min, s.angle_increment, static_cast<int>(s.ranges.size()), s.range_max};
-}
-
 // The scan seen from sensor_pose in `world` (exact ranges, +N(0, noise_sd^2) on each return).
 inline LaserScan SimulateScan(const OccupancyGrid& world, const Pose2& sensor_pose, double noise_sd,
                               Rng& rng) {

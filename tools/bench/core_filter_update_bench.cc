@@ -5,8 +5,9 @@
 #include <string>
 
 #include "core/filter/particle_filter.h"
-#include "core/raycast/ray_caster.h"
 #include "core/filter/sample_init.h"
+#include "core/localizer/discrete_status_localizer.h"
+#include "core/raycast/ray_caster.h"
 #include "tests/support/synthetic_hall.h"
 #include "tests/support/synthetic_scan.h"
 #include "tools/bench/core_bench_support.h"
@@ -23,17 +24,25 @@ const FeatureMap& Features() {
   return f;
 }
 
-// Update = similarity over all samples + normalisation (eta), as ParticleFilter::Update does.
+// One ParticleFilter::Update as the localizer runs it (similarity over all samples, eq. (1) with
+// the prior weights, best sample, ESS test); the set is restored each iteration so every
+// iteration weighs the same 1000 samples without resampling.
 void BM_Update(benchmark::State& state, std::string similarity, std::string caster_name) {
   const auto caster = MakeRayCaster(caster_name, Hall());
   const MapContext ctx{Hall(), *caster, &Features()};
   const auto sim = MakeSimilarity(similarity, ctx);
   Rng rng(1), noise(2);
-  ParticleFilter f;
-  f.SetSamples(InitUniformFree(Hall(), 1000, rng));
+  LocalizerParams params;
+  params.resample_ess_fraction = 0.0;  // time the weighting, not a resampling
+  params.counts.local_samples = 1000;
+  ParticleFilter f(FilterParamsOf(params));
+  const SampleSet start = InitUniformFree(Hall(), 1000, rng);
   const Observation obs = MakeObservation(SimulateScan(Hall(), {5.0, 12.5, 0.3}, 0.01, noise));
   for (auto _ : state) {
-    const UpdateResult r = f.Update(obs, *sim);
+    state.PauseTiming();
+    f.SetSamples(start);
+    state.ResumeTiming();
+    const UpdateResult r = f.Update(obs, *sim, rng);
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations() * 1000 * 181);

@@ -6,9 +6,10 @@
 #include <numbers>
 
 #include "core/filter/particle_filter.h"
+#include "core/filter/sample_init.h"
+#include "core/localizer/discrete_status_localizer.h"
 #include "core/raycast/ray_cast_exact.h"
 #include "core/raycast/ray_cast_range_image.h"
-#include "core/filter/sample_init.h"
 #include "core/status/status_measures.h"
 #include "tests/support/synthetic_hall.h"
 #include "tests/support/synthetic_scan.h"
@@ -82,9 +83,9 @@ Outcome Tracks(const std::string& model, double fraction, std::uint64_t seed, bo
   }
   Rng init = Rng::Stream(seed, "init"), motion = Rng::Stream(seed, "motion"),
       sensor = Rng::Stream(seed, "sensor"), resample = Rng::Stream(seed, "resample");
-  FilterParams fp;
-  fp.counts.local_samples = 300;
-  ParticleFilter f(fp);
+  // The filter as the localizer configures it (recursive weights, ESS-gated resampling,
+  // roughening), without the net's switching.
+  ParticleFilter f(FilterParamsOf(LocalizerParams{}));
   f.SetSamples(global ? InitUniformFree(Hall(), 1000, init)
                       : InitGaussian(truth, 0.3, 0.15, 300, init));
   const int steps = global ? global_steps : 10;
@@ -102,10 +103,10 @@ Outcome Tracks(const std::string& model, double fraction, std::uint64_t seed, bo
     Rng crowd_step = Rng::Stream(seed, "crowd");
     const CrowdedWorld w = Crowd(truth, fraction, crowd_step);
     out.corruption += w.corruption / steps;
-    f.Update(MakeObservation(SimulateScan(w.world, truth, 0.02, sensor)), *sim);
-    f.Resample(resample);
+    f.Update(MakeObservation(SimulateScan(w.world, truth, 0.02, sensor)), *sim, resample);
   }
-  const Pose2 best = f.Best().pose;
+  if (!f.best()) return out;  // every update degenerate: not tracked
+  const Pose2 best = *f.best();
   const double metres = global ? 0.5 : 0.25, radians = global ? 0.2 : 0.1;
   out.tracked = Distance(best, truth) < metres && AngleDistance(best.theta, truth.theta) < radians;
   return out;
@@ -132,14 +133,17 @@ Rate SuccessRate(const std::string& model, double fraction, int seeds, bool glob
   return r;
 }
 
-// Tracking from a 0.3 m / 0.15 rad spread, 10 updates, the crowd on the robot's left. Measured
-// (N = 20 seeds, range_image reference ranges), successes at 0 % / 30 % / 50 % target corruption
-// (measured means 0 / 35.9 / 52.4 %): RISF 16 / 16 / 14, pure Gaussian product 20 / 9 / 2, amcl
-// mixture 20 / 20 / 18. So the claim holds against the pure Gaussian product (overconfident: it
-// collapses onto poses that explain the shortened beams) but NOT against Thrun's mixture with the
-// amcl parameters, whose z_short / z_rand terms bound each corrupted beam's cost just as RISF's
-// floor does; that model is recorded, not asserted to fail. RISF also misses 4/20 without any
-// corruption: its sum of bounded terms is a flat likelihood, so the best sample wanders.
+// Tracking from a 0.3 m / 0.15 rad spread, 10 updates, the crowd on the robot's left, with the
+// filter update the localizer runs (recursive weights, ESS-gated resampling, roughening; the
+// estimate is the best sample of the last weighting). Measured (N = 20 seeds, range_image
+// reference ranges), successes at 0 % / 30 % / 50 % target corruption (measured means
+// 0 / 35.9 / 52.4 %): RISF 20 / 20 / 20, pure Gaussian product 20 / 9 / 3, amcl mixture
+// 20 / 20 / 18. So the claim holds against the pure Gaussian product (overconfident: it collapses
+// onto poses that explain the shortened beams) but NOT against Thrun's mixture with the amcl
+// parameters, whose z_short / z_rand terms bound each corrupted beam's cost just as RISF's floor
+// does; that model is recorded, not asserted to fail. (With the former test-only update, no prior
+// weight and resampling at every step, RISF missed 4/20 even without corruption: its flat sum of
+// bounded terms let the best sample of an equal-weight set wander.)
 TEST(CentralClaim, TrackingWithCorruptedBeams) {
   constexpr int kSeeds = 20;
   for (double fraction : {0.0, 0.3, 0.5}) {
@@ -161,8 +165,8 @@ TEST(CentralClaim, TrackingWithCorruptedBeams) {
 }
 
 // Global localisation from 1000 uniform samples, 40 updates of 0.1 m; success = best sample
-// within 0.5 m and 0.2 rad. Measured (N = 5): clean RISF 1/5, Gaussian product 2/5; at 30 %
-// RISF 1/5, product 0/5. Neither converges reliably here even on clean scans (about 0.2 samples
+// within 0.5 m and 0.2 rad. Measured (N = 5): clean RISF 2/5, Gaussian product 2/5; at 30 %
+// RISF 2/5, product 0/5. Neither converges reliably here even on clean scans (about 0.2 samples
 // start within the success region; the motion noise is small), so this is a recorded measurement
 // with no assertion; see the issue report (open: a longer, more exploratory global experiment).
 TEST(CentralClaim, GlobalLocalisationWithCorruptedBeams) {

@@ -52,8 +52,8 @@ SimRun Simulate(const OccupancyGrid& room) {
     s.angle_increment = M_PI / 180;
     s.range_min = 0.01;
     s.range_max = 20.0;
-    const BeamFan fan{s.angle_min, s.angle_increment, 181, s.range_max};
-    s.ranges = caster->Scan(truth, fan);
+    s.ranges.assign(181, kNoReturn);
+    s.ranges = caster->Scan(truth, FanOf(s));
     for (double& r : s.ranges) {
       if (std::isfinite(r)) r += rng.Normal(0.0, 0.01);
     }
