@@ -2,10 +2,13 @@
 // Source: dsloc scenario schema (scenarios/README.md).
 #include "scenarios/run_scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "core/io/petri_net_yaml.h"
+#include "core/localizer/localizer_keys.h"
 #include "sim/trace.h"
 
 namespace dsloc {
@@ -13,30 +16,60 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
-  LocalizerParams& p = s.localizer;
-  s.initial_pose_known = m.Choice("initial_pose", {"known", "unknown"}, "unknown") == "known";
-  s.map_resolution = m.NumberOr("map_resolution", 0.05, Range::Between(0.01, 1.0));
-  s.feature_map = m.BoolOr("feature_map", false);
-  if (m.Has("samples")) {
-    YamlMap n = m.Map("samples");
-    p.counts.global_samples = static_cast<int>(n.IntegerOr("global", 1000, 10, 100000));
-    p.counts.local_samples = static_cast<int>(n.IntegerOr("local", 300, 10, 100000));
-    n.Finish();
+// One key of the table from `m` (the map the key sits in, `field` its name there) into `p`; an
+// absent key keeps p's value.
+void ReadKey(YamlMap& m, const std::string& field, const LocalizerKey& k, LocalizerParams& p) {
+  if (!m.Has(field)) return;
+  switch (k.type) {
+    case KeyType::kNumber:
+      k.set(p, m.Number(field, Range{k.range.lo, k.range.hi, k.range.lo_open}));
+      break;
+    case KeyType::kInteger:
+      k.set(p, static_cast<double>(m.Integer(field, static_cast<std::int64_t>(k.range.lo),
+                                             static_cast<std::int64_t>(k.range.hi))));
+      break;
+    case KeyType::kBool:
+      k.set(p, m.BoolOr(field, false) ? 1.0 : 0.0);
+      break;
+    case KeyType::kChoice: {
+      const std::vector<std::string> allowed(k.choices.begin(), k.choices.end());
+      const std::string v = m.Choice(field, allowed, allowed.front());
+      k.set(p, static_cast<double>(std::find(allowed.begin(), allowed.end(), v) - allowed.begin()));
+      break;
+    }
   }
-  if (m.Has("thresholds")) {
-    YamlMap t = m.Map("thresholds");
-    StatusThresholds& th = p.thresholds;
-    th.variance_m2 = t.NumberOr("variance_m2", th.variance_m2, Range::Positive());
-    th.reliability_percent =
-        t.NumberOr("reliability_percent", th.reliability_percent, Range::Between(0, 100));
-    th.corruption_percent =
-        t.NumberOr("corruption_percent", th.corruption_percent, Range::Between(0, 100));
-    th.range_error_fraction =
-        t.NumberOr("range_error_fraction", th.range_error_fraction, Range{0.0, 1.0, true});
-    t.Finish();
+}
+
+// Every key of the table (core/localizer/localizer_keys.h), "a.b" read from the mapping `a`.
+void ReadLocalizerKeys(YamlMap& m, LocalizerParams& p) {
+  std::optional<YamlMap> group;  // the mapping of the dotted keys being read
+  std::string group_name;
+  for (const LocalizerKey& k : LocalizerKeys()) {
+    const std::string name(k.name);
+    const std::size_t dot = name.find('.');
+    const std::string prefix = dot == std::string::npos ? "" : name.substr(0, dot);
+    if (prefix != group_name) {
+      if (group) group->Finish();
+      group.reset();
+      group_name = prefix;
+      if (!prefix.empty() && m.Has(prefix)) group.emplace(m.Map(prefix));
+    }
+    if (prefix.empty()) {
+      ReadKey(m, name, k, p);
+    } else if (group) {
+      ReadKey(*group, name.substr(dot + 1), k, p);
+    }
+    if (k.name == "spread_candidates") {
+      const std::string bad = CheckSpreadBound(p);
+      if (!bad.empty()) m.Fail("spread_candidates", bad);
+    }
   }
-  p.counts.variance_m2 = p.thresholds.variance_m2;
+  if (group) group->Finish();
+}
+
+// The motion model's noise: alpha1..4 for a differential drive, alpha1..5 for an omni drive (a
+// list whose length depends on the robot, so not a key of the table).
+void ReadMotionNoise(YamlMap& m, LocalizerParams& p, DriveType drive) {
   if (drive == DriveType::kDifferential) {
     DiffDriveNoise n = std::get<DiffDriveNoise>(p.motion);
     if (m.Has("motion_noise")) {
@@ -52,52 +85,17 @@ void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
     }
     p.motion = n;
   }
-  p.update_beams = static_cast<int>(m.IntegerOr("update_beams", p.update_beams, 0, 10000));
-  p.ray_caster =
-      m.Choice("ray_caster", {"exact", "marching", "strip_table", "range_image"}, p.ray_caster);
-  p.status_switching = m.BoolOr("status_switching", true);
-  p.lost_after_updates =
-      static_cast<int>(m.IntegerOr("lost_after_updates", p.lost_after_updates, 0, 100000));
-  p.lost_after_skipped_scans = static_cast<int>(
-      m.IntegerOr("lost_after_skipped_scans", p.lost_after_skipped_scans, 0, 100000));
-  p.roughening_xy = m.NumberOr("roughening_xy", p.roughening_xy, Range::NonNegative());
-  p.roughening_theta =
-      m.NumberOr("roughening_deg", p.roughening_theta / kDeg, Range::NonNegative()) * kDeg;
-  p.unreliable_roughening =
-      m.NumberOr("unreliable_roughening", p.unreliable_roughening, Range::Between(0.0, 100.0));
-  p.spread_candidates =
-      static_cast<int>(m.IntegerOr("spread_candidates", p.spread_candidates, 1, 1000));
-  // A spread scores spread_candidates x global samples poses at once: bound the memory it takes.
-  constexpr long kMaxSpreadPoses = 2'000'000;
-  if (static_cast<long>(p.spread_candidates) * p.counts.global_samples > kMaxSpreadPoses) {
-    m.Fail("spread_candidates", "at most " + std::to_string(kMaxSpreadPoses) +
-                                    " poses per spread with samples.global = " +
-                                    std::to_string(p.counts.global_samples));
-  }
-  p.augmented_alpha_slow =
-      m.NumberOr("augmented_alpha_slow", p.augmented_alpha_slow, Range::Between(0.0, 1.0));
-  p.augmented_alpha_fast =
-      m.NumberOr("augmented_alpha_fast", p.augmented_alpha_fast, Range::Between(0.0, 1.0));
-  p.update_min_translation =
-      m.NumberOr("update_min_translation", p.update_min_translation, Range::NonNegative());
-  p.update_min_rotation =
-      m.NumberOr("update_min_rotation_deg", p.update_min_rotation / kDeg, Range::NonNegative()) *
-      kDeg;
-  p.update_every_scans =
-      static_cast<int>(m.IntegerOr("update_every_scans", p.update_every_scans, 1, 100000));
-  p.resample_ess_fraction =
-      m.NumberOr("resample_ess_fraction", p.resample_ess_fraction, Range::Between(0.0, 1.0));
-  p.inconsistent_long_percent =
-      m.NumberOr("inconsistent_long_percent", p.inconsistent_long_percent, Range::Between(0, 100));
-  p.lost_long_percent =
-      m.NumberOr("lost_long_percent", p.lost_long_percent, Range::Between(0, 100));
-  if (m.Has("risf_floor"))
-    p.similarity.risf.floor = m.Number("risf_floor", Range::Positive());
-  else
-    m.NumberOr("risf_floor", 0.0);
-  p.initial_sd_xy = m.NumberOr("initial_sd_xy", p.initial_sd_xy, Range::Positive());
-  p.initial_sd_theta =
-      m.NumberOr("initial_sd_deg", p.initial_sd_theta / kDeg, Range::Positive()) * kDeg;
+}
+
+// The scenario's keys of the block (how the localizer's inputs are made), the motion noise, then
+// every key of the table.
+void ReadLocalization(YamlMap m, RunScenario& s, DriveType drive) {
+  s.initial_pose_known = m.Choice("initial_pose", {"known", "unknown"}, "unknown") == "known";
+  s.map_resolution = m.NumberOr("map_resolution", 0.05, Range::Between(0.01, 1.0));
+  s.feature_map = m.BoolOr("feature_map", false);
+  ReadMotionNoise(m, s.localizer, drive);
+  ReadLocalizerKeys(m, s.localizer);
+  s.localizer.counts.variance_m2 = s.localizer.thresholds.variance_m2;
   m.Finish();
 }
 

@@ -2,6 +2,7 @@
 add_executable(dsloc)
 target_sources(dsloc PRIVATE
   cli_common.cc
+  cmd_keys.cc
   cmd_map.cc
   cmd_net.cc
   cmd_render.cc

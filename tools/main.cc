@@ -7,6 +7,7 @@
 
 #include "core/io/input_error.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_keys.h"
 #include "tools/cmd_map.h"
 #include "tools/cmd_net.h"
 #include "tools/cmd_run.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   dsloc::cli::AddMapCommand(app, exit_code);
   dsloc::cli::AddReplayCommand(app, exit_code);
   dsloc::cli::AddSweepCommand(app, exit_code);
+  dsloc::cli::AddKeysCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,3 +1,3 @@
 # The discrete-status localizer: the filter, the status measures and the Petri net together.
-dsloc_library(dsloc_localizer SOURCES discrete_status_localizer.cc
+dsloc_library(dsloc_localizer SOURCES discrete_status_localizer.cc localizer_key_text.cc localizer_keys.cc
               PUBLIC dsloc_filter dsloc_status dsloc_petri)

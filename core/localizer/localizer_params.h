@@ -1,23 +1,24 @@
 // Parameters of the discrete-status localizer (filter, sensor models, status thresholds, and the
-// choices dsloc adds beyond the paper). Source: Lee & Chung (2006) Sec. III; DESIGN.md.
+// choices dsloc adds beyond the paper). Source: Lee & Chung (2006) Sec. III.
 #pragma once
 
 #include <string>
 
+#include "core/features/scan_lines.h"
 #include "core/filter/motion_model.h"
 #include "core/filter/particle_filter.h"
-#include "core/features/scan_lines.h"
 #include "core/sensor_model/similarity.h"
 #include "core/status/status_measures.h"
 
 namespace dsloc {
 
+// Every value a scenario can set is in the key table (core/localizer/localizer_keys.h).
 struct LocalizerParams {
   StatusThresholds thresholds;  // 30 m^2, 50 %, 50 %, 10 % (the paper's values)
   SampleCountParams counts;     // 1000 while global, fewer while tracking
   Pose2 laser_in_base;          // the laser the localizer uses, in base_link
   MotionModel motion = DiffDriveNoise{0.05, 0.05, 0.05, 0.05};
-  SimilarityParams similarity;
+  SimilarityParams similarity;  // RISF and RISF+ASF, the only models the localizer builds
   HoughParams hough;
   std::string ray_caster = "marching";
   // Beams the filter update scores (evenly spread, as AMCL's max_beams); the status measures

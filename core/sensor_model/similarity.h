@@ -67,18 +67,24 @@ struct LikelihoodFieldParams {  // nav2_amcl likelihood_field defaults
   double max_distance = 2.0;  // m, distance-field cap
 };
 
+// The paper's models: RISF, ASF and their weighted sum (what the localizer builds).
 struct SimilarityParams {
   RisfParams risf;
   AsfParams asf;
-  BeamProductParams beam;
-  LikelihoodFieldParams field;
   double risf_weight = 1.0;  // P9 of the paper: RISF + ASF with weights 1 and 1
   double asf_weight = 1.0;
+};
+
+// The baselines the paper argues against (benchmarks and comparisons only).
+struct BaselineSimilarityParams {
+  BeamProductParams beam;
+  LikelihoodFieldParams field;
 };
 
 // Names: "risf", "asf", "risf+asf", "beam_product", "likelihood_field".
 // Throws std::invalid_argument for another name or an "asf" variant without a feature map.
 std::unique_ptr<Similarity> MakeSimilarity(std::string_view name, const MapContext& ctx,
-                                           const SimilarityParams& params = {});
+                                           const SimilarityParams& params = {},
+                                           const BaselineSimilarityParams& baselines = {});
 
 }  // namespace dsloc

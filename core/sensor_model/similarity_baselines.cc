@@ -90,7 +90,8 @@ Observation MakeObservation(const LaserScan& scan, const HoughParams& hough) {
 }
 
 std::unique_ptr<Similarity> MakeSimilarity(std::string_view name, const MapContext& ctx,
-                                           const SimilarityParams& p) {
+                                           const SimilarityParams& p,
+                                           const BaselineSimilarityParams& b) {
   const auto need_features = [&]() -> const FeatureMap& {
     if (ctx.features == nullptr) {
       throw std::invalid_argument("similarity '" + std::string(name) + "' needs a feature map");
@@ -104,8 +105,8 @@ std::unique_ptr<Similarity> MakeSimilarity(std::string_view name, const MapConte
                                          std::make_unique<Asf>(need_features(), p.asf),
                                          p.asf_weight);
   }
-  if (name == "beam_product") return std::make_unique<BeamProduct>(ctx.caster, p.beam);
-  if (name == "likelihood_field") return std::make_unique<LikelihoodField>(ctx.grid, p.field);
+  if (name == "beam_product") return std::make_unique<BeamProduct>(ctx.caster, b.beam);
+  if (name == "likelihood_field") return std::make_unique<LikelihoodField>(ctx.grid, b.field);
   throw std::invalid_argument("unknown similarity '" + std::string(name) +
                               "', expected risf, asf, risf+asf, beam_product or likelihood_field");
 }

@@ -1,42 +1,52 @@
-// Applies sweep overrides to a loaded scenario.
-// Source: dsloc sweep schema (scenarios/sweeps/README.md); scenario schema (scenarios/README.md).
+// Applies sweep overrides to a loaded scenario: the simulation's, and every localization key of
+// the table. Source: dsloc sweep schema (scenarios/sweeps/README.md);
+// core/localizer/localizer_keys.h.
 #include "scenarios/sweep/sweep_overrides.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/localizer/localizer_key_text.h"
+
 namespace dsloc {
 namespace {
 
-enum class Kind { kPercent, kPositive, kFraction, kCount, kNonNegative, kScale };
+enum class Kind { kNonNegative, kScale, kCrowd };
 
 struct OverrideInfo {
   const char* name;
   Kind kind;
 };
 
-// Sorted by name.
-constexpr OverrideInfo kOverrides[] = {
-    {"crowd.size", Kind::kCount},
+// The overrides of the simulation (every localization key of the table is one too). Sorted.
+constexpr OverrideInfo kSimOverrides[] = {
+    {"crowd.size", Kind::kCrowd},
     {"laser.noise_sd", Kind::kNonNegative},
     {"odometry.left_wheel_scale", Kind::kScale},
     {"odometry.right_wheel_scale", Kind::kScale},
     {"odometry.slip_k", Kind::kNonNegative},
     {"odometry.wheel_base_scale", Kind::kScale},
-    {"samples.global", Kind::kCount},
-    {"samples.local", Kind::kCount},
-    {"thresholds.corruption_percent", Kind::kPercent},
-    {"thresholds.range_error_fraction", Kind::kFraction},
-    {"thresholds.reliability_percent", Kind::kPercent},
-    {"thresholds.variance_m2", Kind::kPositive},
 };
 
-const OverrideInfo* Find(const std::string& name) {
-  for (const auto& o : kOverrides) {
+const OverrideInfo* FindSim(const std::string& name) {
+  for (const auto& o : kSimOverrides) {
     if (name == o.name) return &o;
   }
   return nullptr;
+}
+
+std::string CheckSimValue(const OverrideInfo& o, double v) {
+  if (!std::isfinite(v)) return "a finite number";
+  switch (o.kind) {
+    case Kind::kNonNegative:
+      return v >= 0 ? "" : "a number >= 0";
+    case Kind::kScale:
+      return v >= 0.5 && v <= 2.0 ? "" : "a scale factor in [0.5, 2]";
+    case Kind::kCrowd:
+      return std::floor(v) == v && v >= 0 && v <= 10000 ? "" : "an integer in [0, 10000]";
+  }
+  return "a known parameter";
 }
 
 }  // namespace
@@ -44,36 +54,21 @@ const OverrideInfo* Find(const std::string& name) {
 const std::vector<std::string>& SweepOverrideNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const auto& o : kOverrides) n.emplace_back(o.name);
+    for (const auto& o : kSimOverrides) n.emplace_back(o.name);
+    for (const LocalizerKey& k : LocalizerKeys()) n.emplace_back(k.name);
+    std::sort(n.begin(), n.end());
     return n;
   }();
   return names;
 }
 
-bool IsSweepOverride(const std::string& name) { return Find(name) != nullptr; }
+bool IsSweepOverride(const std::string& name) {
+  return FindSim(name) != nullptr || FindLocalizerKey(name) != nullptr;
+}
 
 std::string CheckOverrideValue(const std::string& name, double v) {
-  const OverrideInfo* o = Find(name);
-  if (o == nullptr) return "a known parameter";
-  if (!std::isfinite(v)) return "a finite number";
-  switch (o->kind) {
-    case Kind::kPercent:
-      return v >= 0 && v <= 100 ? "" : "a number in [0, 100]";
-    case Kind::kPositive:
-      return v > 0 ? "" : "a number > 0";
-    case Kind::kFraction:
-      return v > 0 && v <= 1 ? "" : "a number in (0, 1]";
-    case Kind::kNonNegative:
-      return v >= 0 ? "" : "a number >= 0";
-    case Kind::kScale:
-      return v >= 0.5 && v <= 2.0 ? "" : "a scale factor in [0.5, 2]";
-    case Kind::kCount: {
-      const bool integral = std::floor(v) == v;
-      if (name == "crowd.size")
-        return integral && v >= 0 && v <= 10000 ? "" : "an integer in [0, 10000]";
-      return integral && v >= 10 && v <= 100000 ? "" : "an integer in [10, 100000]";
-    }
-  }
+  if (const LocalizerKey* k = FindLocalizerKey(name)) return CheckKeyValue(*k, v);
+  if (const OverrideInfo* o = FindSim(name)) return CheckSimValue(*o, v);
   return "a known parameter";
 }
 
@@ -85,21 +80,13 @@ OverrideResult ApplyOverride(RunScenario s, const std::string& name, double v) {
     r.scenario = std::move(s);
     return r;
   }
-  LocalizerParams& p = s.localizer;
   RobotDescription& robot = s.sim.config.robot;
-  if (name == "thresholds.corruption_percent") {
-    p.thresholds.corruption_percent = v;
-  } else if (name == "thresholds.reliability_percent") {
-    p.thresholds.reliability_percent = v;
-  } else if (name == "thresholds.variance_m2") {
-    p.thresholds.variance_m2 = v;
-    p.counts.variance_m2 = v;  // the loader keeps the two equal
-  } else if (name == "thresholds.range_error_fraction") {
-    p.thresholds.range_error_fraction = v;
-  } else if (name == "samples.global") {
-    p.counts.global_samples = static_cast<int>(v);
-  } else if (name == "samples.local") {
-    p.counts.local_samples = static_cast<int>(v);
+  if (const LocalizerKey* k = FindLocalizerKey(name)) {
+    LocalizerParams& p = s.localizer;
+    k->set(p, v);
+    p.counts.variance_m2 = p.thresholds.variance_m2;  // the loader keeps the two equal
+    const std::string spread = CheckSpreadBound(p);
+    if (!spread.empty()) r.error = "expected " + spread;
   } else if (name == "laser.noise_sd") {
     for (auto& l : robot.lasers) l.noise_sd = v;
   } else if (name == "odometry.slip_k") {

@@ -22,6 +22,7 @@ dsloc_add_test(dsloc_localizer_tests
   SOURCES
     localizer/central_claim_test.cc
     localizer/discrete_status_localizer_test.cc
+    localizer/localizer_keys_test.cc
   LIBS dsloc_core dsloc_core_io)
 
 dsloc_add_test(dsloc_map_building_tests

@@ -5,12 +5,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <thread>
 
+#include "core/localizer/localizer_key_text.h"
 #include "scenarios/sweep/sweep_job.h"
 #include "scenarios/sweep/sweep_overrides.h"
+#include "tests/core/localizer/key_test_values.h"
 #include "tests/tools/sweep_fixture.h"
 
 namespace dsloc {
@@ -96,6 +100,40 @@ TEST(SweepOverrides, SetTheScenarioFields) {
   EXPECT_THAT(ApplyOverride(base, "crowd.size", 3).error, HasSubstr("only 2 pedestrians"));
   EXPECT_THAT(ApplyOverride(base, "samples.local", 5).error, HasSubstr("[10, 100000]"));
   EXPECT_THAT(ApplyOverride(base, "thresholds.range_error_fraction", 0).error, HasSubstr("(0, 1]"));
+}
+
+TEST(SweepOverrides, EveryLocalizationKeyOfTheTableIsOneWithItsRange) {
+  const std::string dir = TestDir();
+  const RunScenario base = LoadRunScenario(testing_sweep::TinyScenario(dir));
+  const auto& names = SweepOverrideNames();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const LocalizerKey& k : LocalizerKeys()) {
+    const std::string name(k.name);
+    EXPECT_TRUE(IsSweepOverride(name)) << name;
+    EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
+    const double v = testing_keys::OtherValue(k);
+    const OverrideResult r = ApplyOverride(base, name, v);
+    EXPECT_EQ(r.error, "") << name;
+    EXPECT_DOUBLE_EQ(k.get(r.scenario.localizer), v) << name;
+    EXPECT_EQ(CheckOverrideValue(name, std::nan("")), "a finite number") << name;
+    if (k.type == KeyType::kNumber || k.type == KeyType::kInteger) {
+      const double low = k.range.lo_open ? k.range.lo : k.range.lo - 1;
+      EXPECT_EQ(CheckOverrideValue(name, low), DescribeKeyRange(k)) << name;
+      EXPECT_EQ(ApplyOverride(base, name, low).error, "expected " + DescribeKeyRange(k)) << name;
+    }
+  }
+  EXPECT_EQ(CheckOverrideValue("status_switching", 0.5), "0 or 1 (false or true)");
+  EXPECT_EQ(ApplyOverride(base, "ray_caster", 0).scenario.localizer.ray_caster, "exact");
+  // The spread's memory bound holds for a sweep as for a scenario.
+  const OverrideResult big = ApplyOverride(ApplyOverride(base, "samples.global", 100000).scenario,
+                                           "spread_candidates", 21);
+  EXPECT_EQ(big.error, "expected at most 2000000 poses per spread with samples.global = 100000");
+  // The non-localization overrides keep their own rules.
+  EXPECT_EQ(CheckOverrideValue("laser.noise_sd", -1), "a number >= 0");
+  EXPECT_EQ(CheckOverrideValue("odometry.slip_k", 0.01), "");
+  EXPECT_EQ(CheckOverrideValue("crowd.size", 1.5), "an integer in [0, 10000]");
+  EXPECT_EQ(CheckOverrideValue("odometry.wheel_base_scale", 3), "a scale factor in [0.5, 2]");
+  EXPECT_EQ(CheckOverrideValue("thresholds.bogus", 1), "a known parameter");
 }
 
 TEST(SweepJob, SameResultSeriallyAndOnTwoThreadsAtOnce) {

@@ -52,8 +52,8 @@ CrowdedWorld Crowd(const Pose2& robot, double fraction, Rng& rng) {
 
 // The sensor models compared. "product_gauss" is the pure Gaussian product the paper argues
 // against; "product_amcl" is Thrun's mixture with the ROS amcl beam-model defaults.
-SimilarityParams ModelParams(const std::string& label) {
-  SimilarityParams p;
+BaselineSimilarityParams ModelParams(const std::string& label) {
+  BaselineSimilarityParams p;
   if (label == "product_gauss") p.beam = {0.1, 1.0, 0.0, 0.0, 0.0, 0.1};
   if (label == "product_amcl") p.beam = {0.2, 0.95, 0.05, 0.05, 0.1, 0.1};
   return p;
@@ -70,7 +70,7 @@ Outcome Tracks(const std::string& model, double fraction, std::uint64_t seed, bo
                int global_steps) {
   const MapContext ctx{Hall(), Caster(), nullptr};
   const auto sim =
-      MakeSimilarity(model == "risf" ? "risf" : "beam_product", ctx, ModelParams(model));
+      MakeSimilarity(model == "risf" ? "risf" : "beam_product", ctx, {}, ModelParams(model));
   const std::vector<Pose2> starts = RandomFreePoses(Hall(), 200, seed);
   Pose2 truth = starts[0];
   for (const Pose2& p : starts) {  // a start with some clearance
