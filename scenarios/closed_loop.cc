@@ -5,18 +5,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/random.h"
 #include "core/io/input_error.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/status/status_measures.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
-#include "sim/trace.h"
+#include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
-
-std::string Num(double v, int digits) { return JsonNumber(v, digits); }
-std::string PoseJson(const Pose2& p) { return JsonPose(p, 4); }
 
 void HashPose(Fnv1a& h, const Pose2& p) {
   h.AddDouble(p.x);
@@ -41,26 +39,29 @@ std::vector<std::uint8_t> CorruptedBeams(const LaserScan& scan, const std::vecto
 
 std::string LoopRecordJson(const LoopRecord& r) {
   const LocalizerStep& s = r.step;
-  std::string marking = "[";
-  for (std::size_t i = 0; i < s.marking.size(); ++i) {
-    marking += (i ? ",\"" : "\"") + s.marking[i] + "\"";
-  }
-  marking += "]";
-  return "{\"tick\":" + std::to_string(r.tick) + ",\"t\":" + Num(r.time, 2) +
-         ",\"marking\":" + marking + ",\"variance_m2\":" + Num(s.status.variance_m2, 3) +
-         ",\"reliability_percent\":" + Num(s.status.reliability_percent, 2) +
-         ",\"corruption_percent\":" + Num(s.status.corruption_percent, 2) +
-         ",\"long_percent\":" + Num(s.long_percent, 2) +
-         ",\"polygonal\":" + (s.status.polygonal ? "true" : "false") + ",\"update\":\"" +
-         ToString(s.update) + "\",\"behaviour\":\"" + ToString(s.behaviour) + "\",\"source\":\"" +
-         ToString(s.source) + "\",\"samples\":" + std::to_string(s.samples) +
-         ",\"best\":" + PoseJson(s.best) +
-         ",\"position\":" + (s.position ? PoseJson(*s.position) : "null") +
-         ",\"true\":" + PoseJson(r.truth) + ",\"odom\":" + PoseJson(r.odometry) +
-         ",\"error_m\":" + (r.update.position_error ? Num(*r.update.position_error, 4) : "null") +
-         ",\"pedestrians\":" + std::to_string(r.pedestrians) +
-         ",\"pedestrian_hits\":" + std::to_string(r.pedestrian_hits) +
-         (s.respread ? ",\"respread\":true" : "") + "}";
+  Json line;
+  line["tick"] = r.tick;
+  line["t"] = JsonFixed(r.time, 2);
+  line["marking"] = s.marking;
+  line["variance_m2"] = JsonFixed(s.status.variance_m2, 3);
+  line["reliability_percent"] = JsonFixed(s.status.reliability_percent, 2);
+  line["corruption_percent"] = JsonFixed(s.status.corruption_percent, 2);
+  line["long_percent"] = JsonFixed(s.long_percent, 2);
+  line["polygonal"] = s.status.polygonal;
+  line["update"] = ToString(s.update);
+  line["behaviour"] = ToString(s.behaviour);
+  line["source"] = ToString(s.source);
+  line["samples"] = s.samples;
+  line["best"] = JsonPose(s.best, 4);
+  line["position"] = s.position ? JsonPose(*s.position, 4) : Json(nullptr);
+  line["true"] = JsonPose(r.truth, 4);
+  line["odom"] = JsonPose(r.odometry, 4);
+  line["error_m"] =
+      r.update.position_error ? JsonFixed(*r.update.position_error, 4) : Json(nullptr);
+  line["pedestrians"] = r.pedestrians;
+  line["pedestrian_hits"] = r.pedestrian_hits;
+  if (s.respread) line["respread"] = true;
+  return JsonText(line);
 }
 
 RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) {
@@ -81,14 +82,14 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
     const Vec2 g = scenario.behaviour.goals[i];
     if (!behaviour.Reachable(g)) {
       throw InputError(scenario.sim.file + ": behaviour.goals[" + std::to_string(i) + "]: (" +
-                       JsonNumber(g.x, 2) + ", " + JsonNumber(g.y, 2) +
+                       FormatFixed(g.x, 2) + ", " + FormatFixed(g.y, 2) +
                        ") is outside the map, inside an obstacle or closer to one than the "
                        "robot's radius");
     }
   }
   for (const KidnapEvent& k : scenario.kidnaps) {
     if (!behaviour.Reachable({k.to.x, k.to.y})) {
-      throw InputError(k.where + ": (" + JsonNumber(k.to.x, 2) + ", " + JsonNumber(k.to.y, 2) +
+      throw InputError(k.where + ": (" + FormatFixed(k.to.x, 2) + ", " + FormatFixed(k.to.y, 2) +
                        ") is outside the map, inside an obstacle or closer to one than the "
                        "robot's radius");
     }

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "core/io/petri_net_yaml.h"
-#include "sim/trace.h"
+#include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
@@ -139,11 +139,11 @@ RunScenario LoadRunScenario(const std::string& path) {
     k.at = e.Number("at", Range::NonNegative());
     if (!(k.at < s.sim.duration)) {
       e.Fail("at",
-             "a time before the end of the run (duration " + JsonNumber(s.sim.duration, 2) + " s)");
+             "a time before the end of the run (duration " + FormatFixed(s.sim.duration, 2) + " s)");
     }
     if (!s.kidnaps.empty() && !(k.at > s.kidnaps.back().at)) {
       e.Fail("at",
-             "a time after the previous event's (" + JsonNumber(s.kidnaps.back().at, 2) + " s)");
+             "a time after the previous event's (" + FormatFixed(s.kidnaps.back().at, 2) + " s)");
     }
     const auto to = e.Numbers("kidnap", 3);
     k.to = {to[0], to[1], NormalizeAngle(to[2] * kDeg)};

@@ -8,8 +8,9 @@ target_sources(dsloc_sim PRIVATE
   simulation.cc
   social_force.cc
   trace.cc
+  trace_format.cc
   world_yaml.cc
 )
-target_link_libraries(dsloc_sim PUBLIC dsloc_robots dsloc_core_io box2d::box2d
+target_link_libraries(dsloc_sim PUBLIC dsloc_robots dsloc_core_io box2d::box2d nlohmann_json::nlohmann_json
                       PRIVATE dsloc_warnings)
 add_subdirectory(render)

@@ -1,29 +1,12 @@
 // The run trace: JSONL records and the trace hash.
-// Source: dsloc determinism rules (DESIGN.md).
+// Source: dsloc determinism rules; nlohmann-json.
 #include "sim/trace.h"
 
-#include <cmath>
 #include <cstdio>
 
+#include "sim/trace_format.h"
+
 namespace dsloc {
-namespace {
-
-std::string Num(double v, int digits) { return JsonNumber(v, digits); }
-std::string PoseJson(const Pose2& p) { return JsonPose(p, 6); }
-
-}  // namespace
-
-std::string JsonNumber(double v, int digits) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string JsonPose(const Pose2& p, int digits) {
-  return "[" + JsonNumber(p.x, digits) + "," + JsonNumber(p.y, digits) + "," +
-         JsonNumber(p.theta, digits) + "]";
-}
 
 std::string HexDigest(std::uint64_t v) {
   char buf[17];
@@ -48,14 +31,21 @@ std::string TraceHash::Hex() const { return HexDigest(Digest()); }
 std::string TraceLine(const ScanEvent& e, const std::string& laser_name, double time,
                       int pedestrians) {
   const ScanStats& s = e.scan.stats;
-  return "{\"tick\":" + std::to_string(e.tick) + ",\"t\":" + Num(time, 3) + ",\"laser\":\"" +
-         laser_name + "\",\"true\":" + PoseJson(e.true_pose) +
-         ",\"odom\":" + PoseJson(e.odometry_pose) +
-         ",\"scan\":{\"beams\":" + std::to_string(s.beams) +
-         ",\"returns\":" + std::to_string(s.returns) + ",\"min\":" + Num(s.min_range, 4) +
-         ",\"mean\":" + Num(s.mean_range, 4) +
-         ",\"pedestrian_hits\":" + std::to_string(s.pedestrian_hits) +
-         "},\"pedestrians\":" + std::to_string(pedestrians) + "}";
+  Json scan;
+  scan["beams"] = s.beams;
+  scan["returns"] = s.returns;
+  scan["min"] = JsonFixed(s.min_range, 4);
+  scan["mean"] = JsonFixed(s.mean_range, 4);
+  scan["pedestrian_hits"] = s.pedestrian_hits;
+  Json line;
+  line["tick"] = e.tick;
+  line["t"] = JsonFixed(time, 3);
+  line["laser"] = laser_name;
+  line["true"] = JsonPose(e.true_pose, 6);
+  line["odom"] = JsonPose(e.odometry_pose, 6);
+  line["scan"] = std::move(scan);
+  line["pedestrians"] = pedestrians;
+  return JsonText(line);
 }
 
 }  // namespace dsloc

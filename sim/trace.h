@@ -22,12 +22,9 @@ class TraceHash {
   Fnv1a h_;
 };
 
-// One JSON object per line; numbers printed with fixed precision (the hash uses the bits).
+// One JSON object per line; numbers by JsonFixed (sim/trace_format.h; the hash uses the bits).
 std::string TraceLine(const ScanEvent& e, const std::string& laser_name, double time,
                       int pedestrians);
 std::string HexDigest(std::uint64_t v);
-// A number with fixed digits for JSON ("null" when not finite), and a pose as [x,y,theta].
-std::string JsonNumber(double v, int digits);
-std::string JsonPose(const Pose2& p, int digits);
 
 }  // namespace dsloc

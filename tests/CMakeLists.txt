@@ -5,8 +5,8 @@ function(dsloc_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
-                        dsloc_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} dsloc_test_support GTest::gtest GTest::gmock
+                        GTest::gtest_main dsloc_warnings)
   target_compile_definitions(${name} PRIVATE
     DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DSLOC_DATASETS_DIR="${DSLOC_DATASETS_DIR}"
@@ -18,6 +18,7 @@ function(dsloc_add_test name)
   endif()
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(robots)
 add_subdirectory(sim)

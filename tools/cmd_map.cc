@@ -1,20 +1,19 @@
 // `dsloc map build` and `dsloc map compare`: registration + HIMM maps, and map agreement.
-// Source: dsloc issue 5; Lee & Chung (2006) Sec. II-C and Fig. 5.
+// Source: Lee & Chung (2006) Sec. II-C and Fig. 5.
 #include "tools/cmd_map.h"
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/common/trajectory_error.h"
 #include "core/io/input_error.h"
 #include "core/io/map_server.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_compare.h"
-#include "core/common/trajectory_error.h"
+#include "scenarios/map_source.h"
 #include "tools/cli_common.h"
-#include "tools/map_inputs.h"
 
 namespace dsloc::cli {
 namespace {
@@ -93,20 +92,26 @@ int RunBuild(const BuildOptions& o) {
     phantom = truth->built_occupied - CompareOccupied(r.grid, *src.truth, 2).built_matched;
   }
   if (o.json) {
-    std::cout << "{\"input\":" << JsonString(o.input) << ",\"output\":" << JsonString(o.output)
-              << ",\"scans\":" << src.inputs.size() << ",\"registered\":" << r.registered
-              << ",\"rejected\":" << r.rejected << ",\"himm\":" << JsonString(o.himm)
-              << ",\"occupied_cells\":" << r.grid.CountOf(Cell::kOccupied)
-              << ",\"ate_mean_m\":" << Fixed(ate.mean, 4)
-              << ",\"ate_rmse_m\":" << Fixed(ate.rmse, 4) << ",\"ate_max_m\":" << Fixed(ate.max, 4);
+    Json j;
+    j["input"] = o.input;
+    j["output"] = o.output;
+    j["scans"] = src.inputs.size();
+    j["registered"] = r.registered;
+    j["rejected"] = r.rejected;
+    j["himm"] = o.himm;
+    j["occupied_cells"] = r.grid.CountOf(Cell::kOccupied);
+    j["ate_mean_m"] = JsonFixed(ate.mean, 4);
+    j["ate_rmse_m"] = JsonFixed(ate.rmse, 4);
+    j["ate_max_m"] = JsonFixed(ate.max, 4);
     if (truth) {
-      std::cout << ",\"truth_f1\":" << Fixed(truth->f1, 4)
-                << ",\"truth_precision\":" << Fixed(truth->precision, 4)
-                << ",\"truth_recall\":" << Fixed(truth->recall, 4)
-                << ",\"phantom_cells\":" << phantom;
+      j["truth_f1"] = JsonFixed(truth->f1, 4);
+      j["truth_precision"] = JsonFixed(truth->precision, 4);
+      j["truth_recall"] = JsonFixed(truth->recall, 4);
+      j["phantom_cells"] = phantom;
     }
-    std::cout << ",\"skipped_lines\":" << src.skipped_lines
-              << ",\"wall_seconds\":" << Fixed(wall, 3) << "}\n";
+    j["skipped_lines"] = src.skipped_lines;
+    j["wall_seconds"] = JsonFixed(wall, 3);
+    std::cout << JsonText(j) << "\n";
   } else {
     std::cout << "scans       " << src.inputs.size() << " (" << r.registered << " registered, "
               << r.rejected << " kept the odometry prediction)\n"
@@ -142,11 +147,14 @@ int RunCompare(const CompareOptions& o) {
   cv::imencode(".png", DifferenceImage(built, ref, o.tolerance), png);
   WriteFileAtomically(diff, std::string(png.begin(), png.end()));
   if (o.json) {
-    std::cout << "{\"built_occupied\":" << a.built_occupied
-              << ",\"reference_occupied\":" << a.reference_occupied
-              << ",\"precision\":" << Fixed(a.precision, 4) << ",\"recall\":" << Fixed(a.recall, 4)
-              << ",\"f1\":" << Fixed(a.f1, 4) << ",\"difference_png\":" << JsonString(diff)
-              << "}\n";
+    Json j;
+    j["built_occupied"] = a.built_occupied;
+    j["reference_occupied"] = a.reference_occupied;
+    j["precision"] = JsonFixed(a.precision, 4);
+    j["recall"] = JsonFixed(a.recall, 4);
+    j["f1"] = JsonFixed(a.f1, 4);
+    j["difference_png"] = diff;
+    std::cout << JsonText(j) << "\n";
   } else {
     std::cout << "occupied    built " << a.built_occupied << ", reference " << a.reference_occupied
               << " (within " << o.tolerance << " cell)\n"

@@ -1,5 +1,5 @@
 // `dsloc render`: a scenario's run rendered off-screen to MP4, PNG frames or one PNG snapshot.
-// Source: dsloc issue 6 (headless rendering and video).
+// Source: sim/render/README.md (headless rendering and video).
 #include "tools/cmd_render.h"
 
 #include <unistd.h>
@@ -16,13 +16,12 @@
 #include <vector>
 
 #include "core/io/input_error.h"
+#include "scenarios/render/renderable_scenario.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/video_file.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
-#include "tools/render_closed_loop.h"
-#include "tools/render_run.h"
 
 namespace dsloc::cli {
 namespace {
@@ -85,35 +84,7 @@ class ProgressBar {
   int last_ = -1;
 };
 
-// A scenario to render: simulation-only (dsloc sim) or closed loop (dsloc run).
-struct Renderable {
-  SimScenario sim;                  // the simulation part (duration, seed, physics rate)
-  std::optional<RunScenario> loop;  // set for closed-loop files
-  std::optional<std::uint64_t> seed;
-
-  FramedRunSummary Run(const FrameSchedule& schedule, const FrameCallback& on_frame) const {
-    if (!loop) return RunWithFrames(sim, schedule, on_frame);
-    RunScenario s = *loop;
-    s.sim.duration = sim.duration;
-    return RunClosedLoopWithFrames(s, schedule, on_frame, seed);
-  }
-};
-
-// Simulation-only files render as before; any other file must be a closed-loop scenario (its
-// error is the one reported: it knows every key).
-Renderable LoadRenderable(const std::string& path) {
-  Renderable r;
-  try {
-    r.sim = LoadSimScenario(path);
-    return r;
-  } catch (const InputError&) {
-  }
-  r.loop = LoadRunScenario(path);
-  r.sim = r.loop->sim;
-  return r;
-}
-
-int Snapshot(const RenderOptions& o, const Renderable& scenario, int w, int h) {
+int Snapshot(const RenderOptions& o, const RenderableScenario& scenario, int w, int h) {
   const SimScenario& s = scenario.sim;
   const double t = *o.snapshot;
   if (!std::isfinite(t) || t < 0.0 || t > s.duration) {
@@ -144,7 +115,7 @@ int Snapshot(const RenderOptions& o, const Renderable& scenario, int w, int h) {
 int RunRenderCommand(const RenderOptions& o) {
   const auto [w, h] = ParseSize(o.size);
   if (o.every < 1) throw InputError("--every: expected an integer >= 1");
-  Renderable scenario = LoadRenderable(o.scenario);
+  RenderableScenario scenario = LoadRenderableScenario(o.scenario);
   SimScenario& s = scenario.sim;
   if (o.seed) s.config.seed = *o.seed;
   scenario.seed = o.seed;

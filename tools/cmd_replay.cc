@@ -1,23 +1,19 @@
 // `dsloc replay`: feeds a log's (odometry, scan) pairs to DiscreteStatusLocalizer, unknown start.
-// Source: dsloc issue 5; core/LOCALIZER.md.
+// Source: core/LOCALIZER.md; scenarios/log_replay.h.
 #include "tools/cmd_replay.h"
 
-#include <cstdio>
 #include <iostream>
 
-#include "core/localizer/discrete_status_localizer.h"
-#include "core/features/feature_map.h"
 #include "core/io/map_server.h"
-#include "core/io/petri_net_yaml.h"
-#include "core/common/trajectory_error.h"
+#include "scenarios/log_replay.h"
 #include "scenarios/run_scenario.h"
+#include "sim/trace_format.h"
 #include "tools/cli_common.h"
-#include "tools/map_inputs.h"
 
 namespace dsloc::cli {
 namespace {
 
-struct ReplayOptions {
+struct ReplayCliOptions {
   std::string log, map, localization;
   std::uint64_t seed = 1;
   bool features = false, skip_malformed = false, json = false, quiet = false;
@@ -29,62 +25,56 @@ std::string Join(const std::vector<std::string>& v) {
   return s + "}";
 }
 
-int RunReplay(const ReplayOptions& o) {
-  LocalizerParams params;  // bad parameters fail before the log is read
+Json ErrorJson(const TrajectoryError& e) {
+  Json j;
+  j["mean"] = JsonFixed(e.mean, 4);
+  j["rmse"] = JsonFixed(e.rmse, 4);
+  j["max"] = JsonFixed(e.max, 4);
+  j["count"] = e.count;
+  return j;
+}
+
+int RunReplay(const ReplayCliOptions& o) {
+  ReplayOptions ro;  // bad parameters fail before the log is read
+  ro.seed = o.seed;
+  ro.features = o.features;
   if (!o.localization.empty()) {
-    params = LoadLocalizerParams(o.localization, params, DriveType::kDifferential);
+    ro.params = LoadLocalizerParams(o.localization, ro.params, MapSourceDrive(o.log));
   }
   const MapSource src = LoadMapSource(o.log, o.skip_malformed);
   const OccupancyGrid map = LoadMapServerMap(o.map);
-  std::optional<FeatureMap> features;
-  if (o.features) features = ExtractFeatureMap(map);
-  LoadedPetriNet net = LoadLocalizationNet();
-  params.laser_in_base = src.laser_mount;
-  DiscreteStatusLocalizer loc(map, features, std::move(net.net), std::move(net.initial), params,
-                              o.seed);
-  std::string last;
-  std::optional<double> first_p16;
-  std::vector<Pose2> est, ref, est16, ref16;  // after the first P16; while in P16
-  std::string timeline_json;
-  for (std::size_t i = 0; i < src.inputs.size(); ++i) {
-    const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
-    const std::string m = Join(s.marking);
-    const double t = src.times[i];
-    const double err = Distance(s.best, src.reference[i]);
-    if (m != last) {
-      if (!o.json) {
-        std::cout << "t " << Fixed(t, 2) << " s  scan " << i << "  " << m << "  error "
-                  << Fixed(err, 2) << " m\n";
-      }
-      timeline_json += std::string(timeline_json.empty() ? "" : ",") + "{\"t\":" + Fixed(t, 3) +
-                       ",\"scan\":" + std::to_string(i) + ",\"marking\":" + JsonString(m) + "}";
-      last = m;
-    }
-    if (s.source == PositionSource::kLocalizer && !first_p16) first_p16 = t;
-    if (first_p16) {
-      est.push_back(s.best);
-      ref.push_back(src.reference[i]);
-    }
-    if (s.source == PositionSource::kLocalizer) {
-      est16.push_back(s.best);
-      ref16.push_back(src.reference[i]);
-    }
-    if (!o.quiet && (i + 1) % 100 == 0)
-      std::cerr << "replay: " << i + 1 << "/" << src.inputs.size() << "\n";
+  if (!o.quiet) {
+    ro.progress = [](std::size_t done, std::size_t total) {
+      std::cerr << "replay: " << done << "/" << total << "\n";
+    };
   }
-  const TrajectoryError e = CompareTrajectories(est, ref);
-  const TrajectoryError e16 = CompareTrajectories(est16, ref16);
+  const ReplayResult r = ReplayLog(src, map, ro);
+  const TrajectoryError& e = r.after_p16;
+  const TrajectoryError& e16 = r.in_p16;
   if (o.json) {
-    std::cout << "{\"scans\":" << src.inputs.size()
-              << ",\"first_p16_s\":" << (first_p16 ? Fixed(*first_p16, 3) : "null")
-              << ",\"error_after_p16\":{\"mean\":" << Fixed(e.mean, 4)
-              << ",\"rmse\":" << Fixed(e.rmse, 4) << ",\"max\":" << Fixed(e.max, 4)
-              << ",\"count\":" << e.count << "},\"error_in_p16\":{\"mean\":" << Fixed(e16.mean, 4)
-              << ",\"rmse\":" << Fixed(e16.rmse, 4) << ",\"max\":" << Fixed(e16.max, 4)
-              << ",\"count\":" << e16.count << "},\"timeline\":[" << timeline_json << "]}\n";
+    Json timeline = Json::array();
+    for (const ReplayMarkingChange& c : r.timeline) {
+      Json entry;
+      entry["t"] = JsonFixed(c.time, 3);
+      entry["scan"] = c.scan;
+      entry["marking"] = Join(c.marking);
+      timeline.push_back(std::move(entry));
+    }
+    Json j;
+    j["scans"] = r.scans;
+    j["first_p16_s"] = r.first_p16_s ? JsonFixed(*r.first_p16_s, 3) : Json(nullptr);
+    j["error_after_p16"] = ErrorJson(e);
+    j["error_in_p16"] = ErrorJson(e16);
+    j["timeline"] = std::move(timeline);
+    std::cout << JsonText(j) << "\n";
   } else {
-    std::cout << "scans        " << src.inputs.size() << "\n"
-              << "first P16    " << (first_p16 ? Fixed(*first_p16, 2) + " s" : "never") << "\n"
+    for (const ReplayMarkingChange& c : r.timeline) {
+      std::cout << "t " << Fixed(c.time, 2) << " s  scan " << c.scan << "  " << Join(c.marking)
+                << "  error " << Fixed(c.error_m, 2) << " m\n";
+    }
+    std::cout << "scans        " << r.scans << "\n"
+              << "first P16    " << (r.first_p16_s ? Fixed(*r.first_p16_s, 2) + " s" : "never")
+              << "\n"
               << "error after first P16 (" << e.count << " scans): mean " << Fixed(e.mean, 3)
               << " m, RMSE " << Fixed(e.rmse, 3) << " m, max " << Fixed(e.max, 3) << " m\n"
               << "error while P16 (" << e16.count << " scans): mean " << Fixed(e16.mean, 3)
@@ -96,7 +86,7 @@ int RunReplay(const ReplayOptions& o) {
 }  // namespace
 
 void AddReplayCommand(CLI::App& app, int& exit_code) {
-  auto o = std::make_shared<ReplayOptions>();
+  auto o = std::make_shared<ReplayCliOptions>();
   CLI::App* c = app.add_subcommand("replay", "Discrete-status localizer on a recorded log");
   c->add_option("log", o->log, "CARMEN log (.log, .gz) or sim scenario (.yaml)")->required();
   c->add_option("--map", o->map, "map_server map YAML")->required();

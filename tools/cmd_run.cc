@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,7 +11,9 @@
 #include <sstream>
 
 #include "core/io/input_error.h"
+#include "scenarios/checked_run.h"
 #include "scenarios/closed_loop.h"
+#include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
 
@@ -46,8 +47,35 @@ std::vector<std::string> PaperSuite() {
 
 struct Outcome {
   bool pass = true;
-  std::string json;
+  Json json;
 };
+
+Json TimelineJson(const std::vector<TimelineEntry>& timeline) {
+  Json out = Json::array();
+  for (const TimelineEntry& t : timeline) {
+    Json e;
+    e["t"] = JsonFixed(t.time, 2);
+    e["marking"] = FormatMarking(t.marking);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+Json ChecksJson(const std::vector<ExpectationResult>& checks) {
+  Json out = Json::array();
+  for (const ExpectationResult& c : checks) {
+    Json e;
+    e["name"] = c.name;
+    e["pass"] = c.pass;
+    e["detail"] = c.detail;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+Json OptionalFixed(const std::optional<double>& v, int digits) {
+  return v ? JsonFixed(*v, digits) : Json(nullptr);
+}
 
 Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   const RunScenario s = LoadRunScenario(path);
@@ -59,52 +87,30 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
     ro.on_update = [&trace](const LoopRecord& r) { trace << LoopRecordJson(r) << '\n'; };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult r = RunClosedLoop(s, ro);
-  if (s.expect.beats_always_update) {
-    RunOptions plain;
-    plain.seed = o.seed;
-    plain.status_switching = false;
-    const RunResult without = RunClosedLoop(s, plain);
-    auto windowed = [&](const RunResult& run) {
-      std::vector<UpdateRecord> u;
-      for (const auto& rec : run.records) u.push_back(rec.update);
-      return MaxPositionError(u, s.expect.error_from, s.expect.error_until);
-    };
-    const double with_max = windowed(r), without_max = windowed(without);
-    r.checks.push_back({"max error below the always-update run", with_max < without_max,
-                        Fixed(with_max, 3) + " m with status switching vs " +
-                            Fixed(without_max, 3) + " m without (t in [" +
-                            Fixed(s.expect.error_from, 0) + ", " +
-                            Fixed(std::min(s.expect.error_until, r.sim_seconds), 0) + "] s)"});
-  }
+  const RunResult r = RunAndCheck(s, ro);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
   Outcome out;
-  for (const auto& c : r.checks) out.pass = out.pass && c.pass;
+  out.pass = AllPassed(r.checks);
   const auto timeline = Timeline([&] {
     std::vector<UpdateRecord> u;
     for (const auto& rec : r.records) u.push_back(rec.update);
     return u;
   }());
   const std::uint64_t seed = o.seed.value_or(s.sim.config.seed);
-  double max_corruption = 0.0;
-  for (const auto& rec : r.records) {
-    if (std::isfinite(rec.step.status.corruption_percent)) {
-      max_corruption = std::max(max_corruption, rec.step.status.corruption_percent);
-    }
-  }
-  const auto& last =
-      r.records.empty() ? std::optional<double>() : r.records.back().update.position_error;
+  const RunMetrics m = MeasureRun(r);
   if (print) {
     std::cout << "== " << s.name << "  (" << path << ", seed " << seed << ")\n";
     for (const auto& t : timeline) {
       std::cout << "  " << std::string(8 - std::min<std::size_t>(8, Fixed(t.time).size()), ' ')
                 << Fixed(t.time) << " s  " << FormatMarking(t.marking) << "\n";
     }
-    std::cout << "  final error " << (last ? Fixed(*last, 3) + " m" : "unknown") << ", max error "
-              << Fixed(r.max_error, 3) << " m, first P16 "
-              << (r.first_p16 ? Fixed(*r.first_p16) + " s" : "never") << ", max corruption "
-              << Fixed(max_corruption, 1) << " %\n";
+    std::cout << "  final error "
+              << (m.final_error_m ? Fixed(*m.final_error_m, 3) + " m" : "unknown") << ", max error "
+              << Fixed(m.max_error_m, 3) << " m, first P16 "
+              << (m.first_p16_s ? Fixed(*m.first_p16_s) + " s" : "never") << ", max corruption "
+              << (m.max_corruption_percent ? Fixed(*m.max_corruption_percent, 1) + " %" : "unknown")
+              << "\n";
     std::cout << "  simulated " << Fixed(r.sim_seconds, 1) << " s in " << Fixed(wall, 2) << " s ("
               << Fixed(wall > 0 ? r.sim_seconds / wall : 0.0, 0) << "x real time), trace hash "
               << HexDigest(r.trace_hash) << "\n";
@@ -113,28 +119,20 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
     }
     std::cout << "  " << (out.pass ? "PASS" : "FAIL") << "\n";
   }
-  std::string tl = "[";
-  for (std::size_t i = 0; i < timeline.size(); ++i) {
-    tl += std::string(i ? "," : "") + "{\"t\":" + Fixed(timeline[i].time) + ",\"marking\":\"" +
-          FormatMarking(timeline[i].marking) + "\"}";
-  }
-  tl += "]";
-  std::string checks = "[";
-  for (std::size_t i = 0; i < r.checks.size(); ++i) {
-    checks += std::string(i ? "," : "") + "{\"name\":" + JsonString(r.checks[i].name) +
-              ",\"pass\":" + (r.checks[i].pass ? "true" : "false") +
-              ",\"detail\":" + JsonString(r.checks[i].detail) + "}";
-  }
-  checks += "]";
-  out.json = "{\"scenario\":" + JsonString(path) + ",\"name\":" + JsonString(s.name) +
-             ",\"seed\":" + std::to_string(seed) + ",\"pass\":" + (out.pass ? "true" : "false") +
-             ",\"final_error_m\":" + (last ? Fixed(*last, 4) : "null") +
-             ",\"max_error_m\":" + Fixed(r.max_error, 4) +
-             ",\"first_p16_s\":" + (r.first_p16 ? Fixed(*r.first_p16) : "null") +
-             ",\"max_corruption_percent\":" + Fixed(max_corruption, 2) +
-             ",\"sim_seconds\":" + Fixed(r.sim_seconds, 2) + ",\"wall_seconds\":" + Fixed(wall, 3) +
-             ",\"trace_hash\":\"" + HexDigest(r.trace_hash) + "\",\"timeline\":" + tl +
-             ",\"checks\":" + checks + "}";
+  Json& j = out.json;
+  j["scenario"] = path;
+  j["name"] = s.name;
+  j["seed"] = seed;
+  j["pass"] = out.pass;
+  j["final_error_m"] = OptionalFixed(m.final_error_m, 4);
+  j["max_error_m"] = JsonFixed(m.max_error_m, 4);
+  j["first_p16_s"] = OptionalFixed(m.first_p16_s, 2);
+  j["max_corruption_percent"] = OptionalFixed(m.max_corruption_percent, 2);
+  j["sim_seconds"] = JsonFixed(r.sim_seconds, 2);
+  j["wall_seconds"] = JsonFixed(wall, 3);
+  j["trace_hash"] = HexDigest(r.trace_hash);
+  j["timeline"] = TimelineJson(timeline);
+  j["checks"] = ChecksJson(r.checks);
   return out;
 }
 
@@ -146,17 +144,16 @@ int RunCommand(const RunCliOptions& o) {
   // Load everything first: bad input anywhere fails before anything runs.
   for (const auto& f : files) LoadRunScenario(f);
   bool all = true;
-  std::string json = "[";
+  Json json = Json::array();
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (files.size() > 1) {
       std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i] << "\n";
     }
-    const Outcome r = RunOne(files[i], o, !o.json);
+    Outcome r = RunOne(files[i], o, !o.json);
     all = all && r.pass;
-    json += (i ? "," : "") + r.json;
+    json.push_back(std::move(r.json));
   }
-  json += "]";
-  if (o.json) std::cout << (files.size() == 1 ? json.substr(1, json.size() - 2) : json) << "\n";
+  if (o.json) std::cout << JsonText(files.size() == 1 ? json.front() : json) << "\n";
   return all ? kExitOk : kExitFailed;
 }
 

@@ -3,7 +3,6 @@
 #include "tools/cmd_sim.h"
 
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -43,18 +42,21 @@ int RunSimCommand(const SimOptions& o) {
   if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
   const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
   if (o.json) {
-    std::cout << "{\"scenario\":" << JsonString(o.scenario) << ",\"seed\":" << s.config.seed
-              << ",\"sim_seconds\":" << Fixed(r.sim_seconds, 3) << ",\"ticks\":" << r.ticks
-              << ",\"scans\":" << r.scans << ",\"trace_hash\":\"" << HexDigest(r.trace_hash)
-              << "\",\"final_true\":[" << Fixed(r.final_true.x, 4) << ","
-              << Fixed(r.final_true.y, 4) << "," << Fixed(r.final_true.theta, 4)
-              << "],\"final_odometry\":[" << Fixed(r.final_odometry.x, 4) << ","
-              << Fixed(r.final_odometry.y, 4) << "," << Fixed(r.final_odometry.theta, 4)
-              << "],\"odometry_error_m\":" << Fixed(r.odometry_error, 4)
-              << ",\"max_pedestrians\":" << r.max_pedestrians
-              << ",\"pedestrian_hits\":" << r.pedestrian_hits
-              << ",\"wall_seconds\":" << Fixed(wall, 4) << ",\"real_time_factor\":" << Fixed(rtf, 1)
-              << "}\n";
+    Json j;
+    j["scenario"] = o.scenario;
+    j["seed"] = s.config.seed;
+    j["sim_seconds"] = JsonFixed(r.sim_seconds, 3);
+    j["ticks"] = r.ticks;
+    j["scans"] = r.scans;
+    j["trace_hash"] = HexDigest(r.trace_hash);
+    j["final_true"] = JsonPose(r.final_true, 4);
+    j["final_odometry"] = JsonPose(r.final_odometry, 4);
+    j["odometry_error_m"] = JsonFixed(r.odometry_error, 4);
+    j["max_pedestrians"] = r.max_pedestrians;
+    j["pedestrian_hits"] = r.pedestrian_hits;
+    j["wall_seconds"] = JsonFixed(wall, 4);
+    j["real_time_factor"] = JsonFixed(rtf, 1);
+    std::cout << JsonText(j) << "\n";
   } else {
     std::cout << "scenario      " << o.scenario << "\n"
               << "seed          " << s.config.seed << "\n"

@@ -2,6 +2,9 @@
 // Source: dsloc CLI conventions (exit 0 ok, 1 failed, 2 bad input); scenarios/sweeps/README.md.
 #include "tools/cmd_sweep.h"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,13 +14,14 @@
 
 #include "core/io/input_error.h"
 #include "scenarios/run_scenario.h"
+#include "scenarios/sweep/sweep_merge.h"
+#include "scenarios/sweep/sweep_plot.h"
+#include "scenarios/sweep/sweep_report.h"
+#include "scenarios/sweep/sweep_runner.h"
 #include "scenarios/sweep/sweep_spec.h"
+#include "scenarios/sweep/sweep_store.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
-#include "tools/sweep_plot.h"
-#include "tools/sweep_report.h"
-#include "tools/sweep_runner.h"
-#include "tools/sweep_store.h"
 
 namespace dsloc::cli {
 namespace {
@@ -56,6 +60,50 @@ Shard ParseShard(const std::string& s) {
   return sh;
 }
 
+std::string Duration(double s) {
+  char buf[64];
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+void PrintProgress(int done, int total, double elapsed, bool tty) {
+  const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "sweep: %d/%d jobs (%.0f %%), %s elapsed, ETA %s", done, total,
+                total ? 100.0 * done / total : 100.0, Duration(elapsed).c_str(),
+                done > 0 ? Duration(eta).c_str() : "?");
+  std::cerr << (tty ? "\r" : "") << buf << (tty ? "" : "\n") << std::flush;
+}
+
+// Progress with ETA on stderr: rewritten in place on a terminal, else a line at most every second.
+SweepProgress StderrProgress() {
+  struct State {
+    bool tty = isatty(2) != 0;
+    int shown = -1;
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  };
+  auto st = std::make_shared<State>();
+  return [st](int done, int total, double elapsed, bool last) {
+    if (last) {
+      if (st->shown != done) {
+        PrintProgress(done, total, elapsed, st->tty);
+        if (st->tty) std::cerr << "\n";
+      }
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (done != st->shown && (now - st->last > std::chrono::seconds(1) || st->tty)) {
+      PrintProgress(done, total, elapsed, st->tty);
+      st->shown = done;
+      st->last = now;
+    }
+  };
+}
+
 SweepMeta MetaOf(const SweepSpec& spec, std::size_t jobs) {
   SweepMeta m;
   m.spec_hash = HexDigest(spec.hash);
@@ -71,15 +119,20 @@ int Plan(const SweepCliOptions& o) {
   const Shard sh = ParseShard(o.shard);
   const auto jobs = ShardJobs(PlanSweep(spec), sh.index, sh.count);
   if (o.json) {
-    std::string s = "{\"spec\":" + JsonString(spec.file) + ",\"spec_hash\":\"" +
-                    HexDigest(spec.hash) + "\",\"jobs\":[";
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      const auto& j = jobs[i];
-      s += std::string(i ? "," : "") + "{\"id\":" + std::to_string(j.id) +
-           ",\"scenario\":" + JsonString(spec.scenarios[static_cast<std::size_t>(j.scenario)]) +
-           ",\"overrides\":" + PointJson(j.point) + ",\"seed\":" + std::to_string(j.seed) + "}";
+    Json list = Json::array();
+    for (const auto& j : jobs) {
+      Json job;
+      job["id"] = j.id;
+      job["scenario"] = spec.scenarios[static_cast<std::size_t>(j.scenario)];
+      job["overrides"] = PointToJson(j.point);
+      job["seed"] = j.seed;
+      list.push_back(std::move(job));
     }
-    std::cout << s << "]}\n";
+    Json out;
+    out["spec"] = spec.file;
+    out["spec_hash"] = HexDigest(spec.hash);
+    out["jobs"] = std::move(list);
+    std::cout << JsonText(out) << "\n";
     return kExitOk;
   }
   std::cout << "sweep " << spec.file << ": spec hash " << HexDigest(spec.hash) << ", "
@@ -116,7 +169,8 @@ int Run(const SweepCliOptions& o) {
               << jobs.size() - pending.size() << " already in " << o.out << ", running "
               << pending.size() << " on " << o.jobs << " worker(s)\n";
   }
-  const SweepRunStats st = RunSweepWorkers(spec, bases, pending, o.out, o.jobs, !o.quiet);
+  const SweepRunStats st =
+      RunSweepWorkers(spec, bases, pending, o.out, o.jobs, o.quiet ? nullptr : StderrProgress());
   if (!o.quiet && st.finished > 0) {
     const double per_job = st.job_seconds / st.finished;
     const double throughput = st.finished / st.wall_seconds;
@@ -137,47 +191,9 @@ int Run(const SweepCliOptions& o) {
 }
 
 int Merge(const SweepCliOptions& o) {
-  if (o.inputs.empty()) throw InputError("merge: give at least one input store");
-  std::optional<SweepMeta> meta;
-  std::map<std::int64_t, std::pair<std::string, SweepRow>> rows;  // by job id: (source, row)
-  auto add = [&](const std::string& source, const SweepStore& s) {
-    for (const auto& r : s.Rows()) {
-      const auto it = rows.find(r.job_id);
-      if (it == rows.end()) {
-        rows.emplace(r.job_id, std::make_pair(source, r));
-      } else if (RowText(it->second.second) != RowText(r)) {
-        throw InputError(source + ": job " + std::to_string(r.job_id) + " differs from " +
-                         it->second.first + " (same spec, different result)");
-      }
-    }
-  };
-  for (const auto& in : o.inputs) {
-    const SweepStore s = SweepStore::Open(in, false);
-    const auto m = s.Meta();
-    if (!m) throw InputError(in + ": empty results store (no sweep)");
-    if (meta && meta->spec_hash != m->spec_hash) {
-      throw InputError(in + ": spec hash " + m->spec_hash + " (" + m->spec_file +
-                       ") differs from " + o.inputs.front() + "'s " + meta->spec_hash + " (" +
-                       meta->spec_file + "): refusing to merge different sweeps");
-    }
-    meta = m;
-    add(in, s);
-  }
-  if (std::filesystem::exists(o.out)) {
-    const SweepStore existing = SweepStore::Open(o.out, false);
-    const auto m = existing.Meta();
-    if (m && m->spec_hash != meta->spec_hash) {
-      throw InputError(o.out + ": holds another sweep (spec hash " + m->spec_hash + ")");
-    }
-    add(o.out, existing);
-  }
-  SweepStore out = SweepStore::Open(o.out, true);
-  out.Bind(*meta);
-  std::vector<SweepRow> all;
-  for (const auto& [id, v] : rows) all.push_back(v.second);
-  const int added = out.InsertAll(all);
-  std::cerr << "sweep merge: " << o.out << " holds " << all.size() << " of " << meta->jobs
-            << " jobs (" << added << " new)\n";
+  const SweepMergeResult r = MergeSweepStores(o.inputs, o.out);
+  std::cerr << "sweep merge: " << o.out << " holds " << r.rows << " of " << r.jobs << " jobs ("
+            << r.added << " new)\n";
   return kExitOk;
 }
 

@@ -6,14 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
-#include "core/io/yaml_map.h"
 #include "core/common/random.h"
+#include "core/io/yaml_map.h"
 #include "scenarios/run_scenario.h"
 #include "scenarios/sweep/sweep_metrics.h"
 #include "scenarios/sweep/sweep_overrides.h"
@@ -46,13 +48,19 @@ std::string FormatPoint(const SweepPoint& p) {
   return s.empty() ? "(base)" : s;
 }
 
-std::string PointJson(const SweepPoint& p) {
-  std::string s = "{";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    s += (i ? ",\"" : "\"") + p[i].first + "\":" + FormatValue(p[i].second);
+Json PointToJson(const SweepPoint& p) {
+  Json out = Json::object();
+  for (const auto& [name, v] : p) {
+    if (v == std::trunc(v) && std::abs(v) < 9.0e15) {
+      out[name] = static_cast<std::int64_t>(v);
+    } else {
+      out[name] = std::strtod(FormatValue(v).c_str(), nullptr);
+    }
   }
-  return s + "}";
+  return out;
 }
+
+std::string PointJson(const SweepPoint& p) { return JsonText(PointToJson(p)); }
 
 SweepSpec LoadSweepSpec(const std::string& path) {
   YamlMap m = YamlMap::LoadFile(path);

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/trace_format.h"
+
 namespace dsloc {
 
 // One parameter setting: (override name, value) pairs sorted by name.
@@ -37,8 +39,12 @@ SweepSpec LoadSweepSpec(const std::string& path);
 std::vector<SweepJob> PlanSweep(const SweepSpec& spec);
 // Jobs of shard i of k (id % k == i), in id order.
 std::vector<SweepJob> ShardJobs(const std::vector<SweepJob>& jobs, int index, int count);
-// "name=value name=value" / {"name":value,...} with values printed as %.15g.
+// "name=value name=value" with values printed as %.15g.
 std::string FormatPoint(const SweepPoint& p);
+// {"name":value,...} in the point's (name) order: integral values as integers, others as the
+// double nearest their %.15g text (so 30 stays 30 and 0.1 stays 0.1). PointJson's text is the
+// point's identity in the spec hash and the results store.
+Json PointToJson(const SweepPoint& p);
 std::string PointJson(const SweepPoint& p);
 std::string FormatValue(double v);
 

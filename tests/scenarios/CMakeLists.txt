@@ -27,7 +27,9 @@ foreach(scenario IN LISTS dsloc_example_scenarios)
 endforeach()
 
 # The sweep library (scenarios/sweep/).
-dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_scenarios)
+dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
+
+add_subdirectory(render)
 
 # Multi-seed rates of the paper scenarios: minutes, so labelled `long`.
 dsloc_add_test(dsloc_paper_rates_tests SOURCES paper_rates_test.cc LIBS dsloc_scenarios

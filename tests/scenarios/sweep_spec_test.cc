@@ -11,7 +11,7 @@
 
 #include "scenarios/sweep/sweep_job.h"
 #include "scenarios/sweep/sweep_overrides.h"
-#include "tests/tools/sweep_fixture.h"
+#include "tests/support/sweep_fixture.h"
 
 namespace dsloc {
 namespace {

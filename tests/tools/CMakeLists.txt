@@ -23,7 +23,7 @@ foreach(spec IN LISTS dsloc_sweep_specs)
   add_test(NAME sweep_spec.${name} COMMAND dsloc sweep plan ${spec})
 endforeach()
 
-# dsloc map build/compare and replay (issue 5): bad input and the simulated Fig. 5 experiment.
+# dsloc map build/compare and replay: bad input and the simulated Fig. 5 experiment.
 dsloc_add_test(dsloc_cli_map_tests SOURCES cli_map_test.cc LIBS dsloc_core ZLIB::ZLIB)
 target_compile_definitions(dsloc_cli_map_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_map_tests dsloc)
@@ -32,7 +32,6 @@ target_compile_definitions(dsloc_cli_map_real_log_tests PRIVATE DSLOC_CLI="$<TAR
 add_dependencies(dsloc_cli_map_real_log_tests dsloc)
 
 # Golden fingerprints of every shipped scenario (closed loop, sim, map build, replay).
-find_package(nlohmann_json 3 REQUIRED)
 dsloc_add_test(dsloc_golden_tests SOURCES golden_trace_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(dsloc_golden_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_golden_tests dsloc)

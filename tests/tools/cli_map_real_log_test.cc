@@ -1,14 +1,14 @@
 // Real-data checks of `dsloc map build|compare` and `dsloc replay` on the three CARMEN logs: raw
 // odometry + registration against the map of the corrected (reference) poses. Label `long`.
-// Source: dsloc issue 5; logs in DSLOC_DATASETS_DIR/carmen (Intel, ACES, Freiburg 101).
+// Source: logs in DSLOC_DATASETS_DIR/carmen (Intel, ACES, Freiburg 101).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <iostream>
 #include <ostream>
 
+#include "tests/support/cli_run.h"
 #include "tests/tools/cli_map_json.h"
-#include "tests/tools/cli_run.h"
 
 namespace dsloc {
 namespace {

@@ -1,6 +1,6 @@
 // CLI tests of `dsloc map build|compare` and `dsloc replay`: bad input, and the paper's Fig. 5
 // experiment (four maps of the simulated hall against the ground-truth grid).
-// Source: dsloc issue 5; Lee & Chung (2006) Sec. II-C, Fig. 5.
+// Source: Lee & Chung (2006) Sec. II-C, Fig. 5.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "tests/support/cli_run.h"
 #include "tests/tools/cli_map_json.h"
-#include "tests/tools/cli_run.h"
 
 namespace dsloc {
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 namespace dsloc {
 namespace {

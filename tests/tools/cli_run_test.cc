@@ -1,4 +1,4 @@
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <regex>
 
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 namespace dsloc {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/tools/cli_run.h"
-#include "tests/tools/sweep_fixture.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/sweep_fixture.h"
 
 namespace dsloc {
 namespace {

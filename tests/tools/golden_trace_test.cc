@@ -2,14 +2,14 @@
 // hashes (paper), simulation trace hashes (examples, mapping), map build and replay outputs.
 // Source: dsloc determinism rules (a change that moves one says why in its commit).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 namespace dsloc {
 namespace {
@@ -63,8 +63,8 @@ class ClosedLoopGolden : public ::testing::TestWithParam<Golden> {};
 
 TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
   const Golden g = GetParam();
-  const auto j = RunJson("run " + kSrc + "/scenarios/" + g.file + " --seed " +
-                         std::to_string(g.seed));
+  const auto j =
+      RunJson("run " + kSrc + "/scenarios/" + g.file + " --seed " + std::to_string(g.seed));
   ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j["trace_hash"].get<std::string>(), g.hash) << g.file << " seed " << g.seed;
 }
@@ -92,8 +92,8 @@ class SimGolden : public ::testing::TestWithParam<Golden> {};
 
 TEST_P(SimGolden, TraceHashIsPinned) {
   const Golden g = GetParam();
-  const auto j = RunJson("sim " + kSrc + "/scenarios/" + g.file + " --seed " +
-                         std::to_string(g.seed));
+  const auto j =
+      RunJson("sim " + kSrc + "/scenarios/" + g.file + " --seed " + std::to_string(g.seed));
   ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j["trace_hash"].get<std::string>(), g.hash) << g.file << " seed " << g.seed;
 }
@@ -113,9 +113,8 @@ TEST(MapBuildGolden, Fig5MapsArePinned) {
   const std::string dir = ::testing::TempDir();
   const std::string in = kSrc + "/scenarios/mapping/fig5_map_building.yaml";
   ASSERT_EQ(RunCli("map build " + in + " -o " + dir + "golden_reg.yaml").exit_code, 0);
-  ASSERT_EQ(RunCli("map build " + in + " --no-registration -o " + dir + "golden_odo.yaml")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunCli("map build " + in + " --no-registration -o " + dir + "golden_odo.yaml").exit_code, 0);
   EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "9a41b802027b2ede");
   EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "8a12f3c3eb925c06");
 }

@@ -5,10 +5,10 @@
 #include <string>
 
 #include "core/filter/particle_filter.h"
-#include "core/raycast/ray_caster.h"
 #include "core/filter/sample_init.h"
-#include "tests/support/synthetic_hall.h"
-#include "tests/support/synthetic_scan.h"
+#include "core/raycast/ray_caster.h"
+#include "scenarios/synthetic/synthetic_hall.h"
+#include "scenarios/synthetic/synthetic_scan.h"
 #include "tools/bench/core_bench_support.h"
 
 namespace dsloc {

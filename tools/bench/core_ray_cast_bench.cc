@@ -9,8 +9,8 @@
 
 #include "core/raycast/ray_cast_exact.h"
 #include "core/raycast/ray_caster.h"
-#include "tests/support/range_error.h"
-#include "tests/support/synthetic_hall.h"
+#include "scenarios/synthetic/range_error.h"
+#include "scenarios/synthetic/synthetic_hall.h"
 #include "tools/bench/core_bench_support.h"
 
 namespace dsloc {

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/render/render_closed_loop.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/video_file.h"
-#include "tools/render_closed_loop.h"
 
 namespace dsloc {
 
@@ -30,11 +30,9 @@ const std::vector<FrameContent>& Contents() {
     const double until = kFrom + kFrames / kFps;
     s.sim.duration = until;
     std::vector<FrameContent> out;
-    cli::RunClosedLoopWithFrames(s, cli::VideoSchedule(until, kFps),
-                                 [&](std::int64_t k, FrameContent c) {
-                                   if (k >= static_cast<std::int64_t>(kFrom * kFps))
-                                     out.push_back(std::move(c));
-                                 });
+    RunClosedLoopWithFrames(s, VideoSchedule(until, kFps), [&](std::int64_t k, FrameContent c) {
+      if (k >= static_cast<std::int64_t>(kFrom * kFps)) out.push_back(std::move(c));
+    });
     std::size_t particles = 0, beams = 0, corrupted = 0;
     for (const FrameContent& c : out) {
       particles += c.particles.size();

@@ -1,14 +1,11 @@
+# The renderer (sim/render) and `dsloc render` through the program.
 dsloc_add_test(dsloc_render_tests
   SOURCES
     cli_render_closed_loop_test.cc
     cli_render_test.cc
     frame_renderer_test.cc
     net_panel_test.cc
-    closed_loop_render_test.cc
-    render_run_test.cc
     video_pipeline_test.cc
-    ${PROJECT_SOURCE_DIR}/tools/render_closed_loop.cc
-    ${PROJECT_SOURCE_DIR}/tools/render_run.cc
-  LIBS dsloc_render dsloc_scenarios)
+  LIBS dsloc_render)
 target_compile_definitions(dsloc_render_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_render_tests dsloc)

@@ -1,5 +1,5 @@
 // `dsloc render` of closed-loop scenarios end to end (video frame count, snapshot, same trace hash
-// as `dsloc run`'s loop), and `dsloc net --dot` rendered by Graphviz. Source: dsloc issue 6 tests.
+// as `dsloc run`'s loop), and `dsloc net --dot` rendered by Graphviz. Source: dsloc render tests.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 namespace dsloc {
 namespace {

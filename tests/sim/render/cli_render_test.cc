@@ -1,5 +1,5 @@
 // `dsloc render` end to end: video, PNG frames and snapshot; bad input exits 2 with a clear
-// message and leaves an existing output file untouched. Source: dsloc issue 6 tests.
+// message and leaves an existing output file untouched. Source: dsloc render tests.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "tests/tools/cli_run.h"
+#include "tests/support/cli_run.h"
 
 namespace dsloc {
 namespace {

@@ -1,6 +1,6 @@
 // Pixel checks of rendered frames of a known small world (within tolerance, not golden hashes):
 // walls, exhibits, the robot, beams ending at the wall they hit, corrupted beams, particles,
-// poses and people. Source: dsloc issue 6 tests.
+// poses and people. Source: dsloc render tests.
 #include "sim/render/frame_renderer.h"
 
 #include <gtest/gtest.h>

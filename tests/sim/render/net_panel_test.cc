@@ -1,5 +1,5 @@
 // The side panel: the marked place of every category is highlighted (Fig. 3), the others are
-// not, and without a localizer every place is drawn "off". Source: dsloc issue 6 tests.
+// not, and without a localizer every place is drawn "off". Source: dsloc render tests.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 // Pixel helpers for the render tests: colour comparison within a tolerance around a point.
-// Source: dsloc issue 6 tests (pixels within tolerance, never golden hashes).
+// Source: dsloc render tests (pixels within tolerance, never golden hashes).
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // MP4 output: decodes with OpenCV to the expected frame count and size; frames go through the
 // pipeline in order and equal serial rendering; bad specs and failed runs leave no file behind.
-// Source: dsloc issue 6 tests.
+// Source: dsloc render tests.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

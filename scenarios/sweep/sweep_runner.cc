@@ -1,6 +1,6 @@
 // Forked sweep workers with a shared job counter, one SQLite connection each.
 // Source: POSIX fork/waitpid/mmap; SQLite "do not carry a connection across fork()".
-#include "tools/sweep_runner.h"
+#include "scenarios/sweep/sweep_runner.h"
 
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -11,7 +11,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <thread>
@@ -20,7 +19,7 @@
 #include "scenarios/sweep/sweep_metrics.h"
 #include "sim/trace.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -77,30 +76,11 @@ SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResul
   _exit(0);
 }
 
-std::string Duration(double s) {
-  char buf[64];
-  const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  return buf;
-}
-
-void Progress(int done, int total, double elapsed, bool tty) {
-  const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "sweep: %d/%d jobs (%.0f %%), %s elapsed, ETA %s", done, total,
-                total ? 100.0 * done / total : 100.0, Duration(elapsed).c_str(),
-                done > 0 ? Duration(eta).c_str() : "?");
-  std::cerr << (tty ? "\r" : "") << buf << (tty ? "" : "\n") << std::flush;
-}
-
 }  // namespace
 
 SweepRunStats RunSweepWorkers(const SweepSpec& spec, const std::vector<RunScenario>& bases,
                               const std::vector<SweepJob>& pending, const std::string& store_path,
-                              int workers, bool progress) {
+                              int workers, const SweepProgress& progress) {
   SweepRunStats stats;
   const auto t0 = Clock::now();
   if (pending.empty()) return stats;
@@ -118,9 +98,7 @@ SweepRunStats RunSweepWorkers(const SweepSpec& spec, const std::vector<RunScenar
     if (pid == 0) Worker(spec, bases, pending, store_path, *shared);
     children.push_back(pid);
   }
-  const bool tty = progress && isatty(2);
   int shown = -1;
-  auto last = Clock::now();
   std::size_t alive = children.size();
   while (alive > 0) {
     int status = 0;
@@ -132,25 +110,21 @@ SweepRunStats RunSweepWorkers(const SweepSpec& spec, const std::vector<RunScenar
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const int done = shared->done.load();
-    const auto now = Clock::now();
-    if (progress && done != shown && (now - last > std::chrono::seconds(1) || tty)) {
-      Progress(done, static_cast<int>(pending.size()),
-               std::chrono::duration<double>(now - t0).count(), tty);
+    if (progress && done != shown) {
+      progress(done, static_cast<int>(pending.size()),
+               std::chrono::duration<double>(Clock::now() - t0).count(), false);
       shown = done;
-      last = now;
     }
   }
   stats.finished = shared->done.load();
   stats.job_seconds = static_cast<double>(shared->job_ns.load()) * 1e-9;
   stats.failed = stats.failed || shared->failed.load() != 0;
   stats.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (progress && shown != stats.finished) {
-    Progress(stats.finished, static_cast<int>(pending.size()), stats.wall_seconds, tty);
-    if (tty) std::cerr << "\n";
-  }
+  if (progress)
+    progress(stats.finished, static_cast<int>(pending.size()), stats.wall_seconds, true);
   shared->~Shared();
   munmap(mem, sizeof(Shared));
   return stats;
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

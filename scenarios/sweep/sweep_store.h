@@ -14,7 +14,7 @@
 
 struct sqlite3;
 
-namespace dsloc::cli {
+namespace dsloc {
 
 struct SweepMeta {
   std::string spec_hash;  // 16 hex digits
@@ -70,4 +70,4 @@ class SweepStore {
 // Every column but wall time, one tab-separated line per row (for comparing stores).
 std::string RowText(const SweepRow& row);
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

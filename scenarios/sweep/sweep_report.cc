@@ -1,15 +1,15 @@
 // Sweep summaries: success rate and metric quantiles per parameter value.
 // Source: Hyndman & Fan (1996) quantile definition 7; dsloc sweep schema.
-#include "tools/sweep_report.h"
+#include "scenarios/sweep/sweep_report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
-#include "tools/cli_common.h"
+#include "sim/trace_format.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 std::string Pad(const std::string& s, std::size_t w) {
@@ -99,11 +99,12 @@ std::string SweepReportTable(const SweepMeta& meta, const std::vector<SweepGroup
       prev = head;
     }
     out += Pad(FormatValue(g.value), 10) + Pad(std::to_string(g.jobs), 6) +
-           Pad(Fixed(g.SuccessPercent(), 0) + " %", 9);
+           Pad(FormatFixed(g.SuccessPercent(), 0) + " %", 9);
     for (std::size_t k = 0; k < g.metrics.size(); ++k) {
       const MetricQuantiles& q = g.metrics[k];
-      const std::string cell =
-          q.n == 0 ? "-" : Fixed(q.p50, 3) + " [" + Fixed(q.p10, 3) + ", " + Fixed(q.p90, 3) + "]";
+      const std::string cell = q.n == 0 ? "-"
+                                        : FormatFixed(q.p50, 3) + " [" + FormatFixed(q.p10, 3) +
+                                              ", " + FormatFixed(q.p90, 3) + "]";
       out += "  " + Pad(cell, std::max<std::size_t>(meta.metrics[k].size(), 24));
     }
     out += "\n";
@@ -120,7 +121,7 @@ std::string SweepReportCsv(const SweepMeta& meta, const std::vector<SweepGroup>&
   for (const auto& g : groups) {
     out += CsvField(g.scenario) + "," + g.parameter + "," + FormatValue(g.value) + "," +
            std::to_string(g.jobs) + "," + std::to_string(g.passed) + "," +
-           Fixed(g.SuccessPercent(), 2);
+           FormatFixed(g.SuccessPercent(), 2);
     for (const auto& q : g.metrics) {
       out += "," + std::to_string(q.n);
       for (double v : {q.p10, q.p50, q.p90}) out += "," + (q.n ? FormatValue(v) : std::string());
@@ -130,4 +131,4 @@ std::string SweepReportCsv(const SweepMeta& meta, const std::vector<SweepGroup>&
   return out;
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

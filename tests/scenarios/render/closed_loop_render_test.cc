@@ -1,6 +1,6 @@
 // Closed-loop frames: the live localizer state on screen (particles where the samples are, the
 // record's marking highlighted, beams blocked by a person in the corrupted colour), and rendering
-// never changes the run. Source: dsloc issue 6 tests (pixels within tolerance, no golden hash).
+// never changes the run. Source: dsloc render tests (pixels within tolerance, no golden hash).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scenarios/render/render_closed_loop.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/frame_style.h"
 #include "tests/sim/render/render_test_support.h"
-#include "tools/render_closed_loop.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 using testing_render::ColourNear;
@@ -200,4 +200,4 @@ TEST(ClosedLoopRender, BeamsBlockedByAPersonAreDrawnCorrupted) {
 }
 
 }  // namespace
-}  // namespace dsloc::cli
+}  // namespace dsloc

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/sweep_store.h"
+#include "scenarios/sweep/sweep_store.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 
 struct MetricQuantiles {
   int n = 0;  // jobs with a value
@@ -33,4 +33,4 @@ MetricQuantiles Quantiles(std::vector<double> values);
 std::string SweepReportTable(const SweepMeta& meta, const std::vector<SweepGroup>& groups);
 std::string SweepReportCsv(const SweepMeta& meta, const std::vector<SweepGroup>& groups);
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

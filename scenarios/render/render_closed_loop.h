@@ -1,15 +1,15 @@
 // Runs a closed-loop scenario exactly as RunClosedLoop does and hands out frames with the live
 // localizer state (particles, estimate, marking, measures, path, goals, corrupted beams) at
-// video frame times, by observing the loop only. Source: dsloc issue 6; scenarios/closed_loop.h.
+// video frame times, by observing the loop only. Source: scenarios/closed_loop.h.
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "scenarios/closed_loop.h"
-#include "tools/render_run.h"
+#include "scenarios/render/render_run.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 
 // `c` with the localizer's state of update `r`: samples as particles, the best estimate, marking,
 // measures against the thresholds `t`, planned path, `goals`, and `estimated_trail` (the positions
@@ -25,4 +25,4 @@ FramedRunSummary RunClosedLoopWithFrames(const RunScenario& scenario, const Fram
                                          const FrameCallback& on_frame,
                                          std::optional<std::uint64_t> seed = std::nullopt);
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

@@ -1,6 +1,6 @@
 // Runs a scenario's simulation as RunSim does and hands out frames at video frame times.
-// Source: dsloc issue 6 (video time follows simulation time).
-#include "tools/render_run.h"
+// Source: dsloc rendering rules (video time follows simulation time).
+#include "scenarios/render/render_run.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include "sim/render/sim_frame_recorder.h"
 #include "sim/trace.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 // The first tick at or after time t (a hair of tolerance for k / fps landing on a tick).
@@ -68,4 +68,4 @@ FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule&
   return out;
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

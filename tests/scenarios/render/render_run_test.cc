@@ -1,13 +1,14 @@
 // Rendering never changes the simulation: the trace hash of a run with frames equals RunSim's
-// and the run's without frames; video time follows simulation time. Source: dsloc issue 6.
-#include "tools/render_run.h"
+// and the run's without frames; video time follows simulation time. Source:
+// scenarios/render/render_run.h.
+#include "scenarios/render/render_run.h"
 
 #include <gtest/gtest.h>
 
 #include "scenarios/sim_run.h"
 #include "sim/render/frame_renderer.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 const std::string kHall = std::string(DSLOC_SOURCE_DIR) + "/scenarios/examples/hall_walk.yaml";
@@ -63,4 +64,4 @@ TEST(RenderRun, SnapshotIsOneFrameAtTheRequestedTime) {
 }
 
 }  // namespace
-}  // namespace dsloc::cli
+}  // namespace dsloc

@@ -1,6 +1,6 @@
 // SQLite results store of a sweep.
 // Source: SQLite C API (sqlite.org/c3ref), WAL mode (sqlite.org/wal.html).
-#include "tools/sweep_store.h"
+#include "scenarios/sweep/sweep_store.h"
 
 #include <sqlite3.h>
 
@@ -12,7 +12,7 @@
 
 #include "core/io/input_error.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 std::string Join(const std::vector<std::string>& v) {
@@ -295,4 +295,4 @@ std::string RowText(const SweepRow& r) {
   return s;
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

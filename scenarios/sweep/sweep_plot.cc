@@ -1,6 +1,6 @@
 // Draws the sweep report plot with OpenCV.
 // Source: OpenCV 4 imgproc drawing functions and imgcodecs (cv::imencode).
-#include "tools/sweep_plot.h"
+#include "scenarios/sweep/sweep_plot.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 constexpr int kPanelW = 520, kPanelH = 300, kLeft = 70, kRight = 20, kTop = 36, kBottom = 48;
@@ -132,4 +132,4 @@ std::string SweepPlotPng(const SweepMeta& meta, const std::vector<SweepGroup>& g
   return std::string(png.begin(), png.end());
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

@@ -1,6 +1,6 @@
 // Map inputs from CARMEN logs (raw ODOM interpolated, FLASER reference poses) or a sim scenario.
-// Source: dsloc issue 5; sim/simulation.h ScanEvents.
-#include "tools/map_inputs.h"
+// Source: CARMEN log format; sim/simulation.h ScanEvents.
+#include "scenarios/map_source.h"
 
 #include <cmath>
 
@@ -9,11 +9,15 @@
 #include "scenarios/sim_scenario.h"
 #include "sim/simulation.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+bool IsSimScenario(const std::string& path) {
+  return EndsWith(path, ".yaml") || EndsWith(path, ".yml");
 }
 
 MapSource FromSim(const std::string& path) {
@@ -21,6 +25,7 @@ MapSource FromSim(const std::string& path) {
   Simulation sim(s.config);
   MapSource out;
   if (!s.config.robot.lasers.empty()) out.laser_mount = s.config.robot.lasers.front().pose;
+  out.drive = s.config.robot.drive;
   const auto total = static_cast<std::int64_t>(std::llround(s.duration * sim.physics_hz()));
   while (sim.tick() < total) {
     sim.Command(s.motion.At(sim.time()));
@@ -41,6 +46,7 @@ MapSource FromLog(const std::string& path, bool skip_malformed) {
   const CarmenLog log = ReadCarmenLog(path, opt);
   if (log.scans.empty()) throw InputError(path + ": no laser scans in the log");
   MapSource out;
+  out.drive = kCarmenLogDrive;
   out.skipped_lines = log.skipped_lines;
   for (const CarmenScan& s : log.scans) {
     out.inputs.push_back({s.odometry, s.scan});
@@ -53,8 +59,13 @@ MapSource FromLog(const std::string& path, bool skip_malformed) {
 }  // namespace
 
 MapSource LoadMapSource(const std::string& path, bool skip_malformed) {
-  if (EndsWith(path, ".yaml") || EndsWith(path, ".yml")) return FromSim(path);
+  if (IsSimScenario(path)) return FromSim(path);
   return FromLog(path, skip_malformed);
 }
 
-}  // namespace dsloc::cli
+DriveType MapSourceDrive(const std::string& path) {
+  if (IsSimScenario(path)) return LoadSimScenario(path).config.robot.drive;
+  return kCarmenLogDrive;
+}
+
+}  // namespace dsloc

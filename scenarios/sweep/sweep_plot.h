@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "tools/sweep_report.h"
+#include "scenarios/sweep/sweep_report.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 
 // `error_metric` names the metric of the bottom row (must be in meta.metrics).
 std::string SweepPlotPng(const SweepMeta& meta, const std::vector<SweepGroup>& groups,
@@ -15,4 +15,4 @@ std::string SweepPlotPng(const SweepMeta& meta, const std::vector<SweepGroup>& g
 // max_error_m if kept, else final_error_m, else the first metric ("" if none).
 std::string DefaultErrorMetric(const SweepMeta& meta);
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

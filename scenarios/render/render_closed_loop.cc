@@ -1,13 +1,13 @@
 // Runs a closed-loop scenario and hands out frames with the live localizer state.
-// Source: dsloc issue 6; scenarios/closed_loop.h.
-#include "tools/render_closed_loop.h"
+// Source: scenarios/closed_loop.h (the loop observed, never changed).
+#include "scenarios/render/render_closed_loop.h"
 
 #include <cmath>
 #include <filesystem>
 
 #include "sim/render/sim_frame_recorder.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 namespace {
 
 constexpr double kTrailStep = 0.02;  // m between two stored trail points, as SimFrameRecorder
@@ -106,4 +106,4 @@ FramedRunSummary RunClosedLoopWithFrames(const RunScenario& scenario, const Fram
   return out;
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

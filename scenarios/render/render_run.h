@@ -1,6 +1,6 @@
 // Runs a scenario's simulation exactly as RunSim does and hands out a frame at each video frame
 // time, by observing the Simulation (never mutating it): the trace hash does not depend on
-// rendering. Source: dsloc issue 6 (video time follows simulation time).
+// rendering. Source: dsloc rendering rules (video time follows simulation time).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include "scenarios/sim_scenario.h"
 #include "sim/render/frame_content.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 
 // Frame k shows the state at the first tick whose time is >= k / fps.
 struct FrameSchedule {
@@ -34,4 +34,4 @@ using FrameCallback = std::function<void(std::int64_t index, FrameContent conten
 FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule& schedule,
                                const FrameCallback& on_frame);
 
-}  // namespace dsloc::cli
+}  // namespace dsloc

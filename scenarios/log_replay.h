@@ -1,0 +1,46 @@
+// Replays a recorded (odometry, scan) sequence through the discrete-status localizer from an
+// unknown start, on a given map, and measures the estimate against the reference poses.
+// Source: Lee & Chung (2006) Sec. III (global localization to tracking); core/LOCALIZER.md.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/trajectory_error.h"
+#include "core/localizer/localizer_params.h"
+#include "scenarios/map_source.h"
+
+namespace dsloc {
+
+// A scan at which the marking changed (the first scan included).
+struct ReplayMarkingChange {
+  double time = 0.0;  // s since the first scan
+  std::size_t scan = 0;
+  std::vector<std::string> marking;
+  double error_m = 0.0;  // best sample vs reference pose
+};
+
+struct ReplayResult {
+  std::size_t scans = 0;
+  std::optional<double> first_p16_s;  // the first scan whose position the localizer published
+  TrajectoryError after_p16;          // best sample vs reference from the first P16 on
+  TrajectoryError in_p16;             // ... on the scans in P16 only
+  std::vector<ReplayMarkingChange> timeline;
+};
+
+struct ReplayOptions {
+  LocalizerParams params;  // laser_in_base is taken from the source
+  bool features = false;   // extract a feature map from `map` (ASF, P1/P9)
+  std::uint64_t seed = 1;
+  // Called after every 100th scan with (scans done, scans in the source).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+ReplayResult ReplayLog(const MapSource& source, const OccupancyGrid& map,
+                       const ReplayOptions& options);
+
+}  // namespace dsloc

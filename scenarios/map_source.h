@@ -1,0 +1,36 @@
+// The (odometry, scan) sequence of a CARMEN log or a simulated scenario, with reference poses,
+// the robot's drive and, for simulations, the true map: the input of map building and replay.
+// Source: CARMEN log format (carmen.sourceforge.net); sim/simulation.h ScanEvents.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/map/occupancy_grid.h"
+#include "core/mapping/map_builder.h"
+#include "robots/robot_description.h"
+
+namespace dsloc {
+
+// The robots that recorded the CARMEN logs drive differentially (stated here only).
+inline constexpr DriveType kCarmenLogDrive = DriveType::kDifferential;
+
+struct MapSource {
+  std::vector<MapInput> inputs;
+  std::vector<Pose2> reference;  // corrected log poses or simulated true poses, one per input
+  std::vector<double> times;     // s since the first scan
+  Pose2 laser_mount;
+  DriveType drive = kCarmenLogDrive;   // the recording robot's
+  std::optional<OccupancyGrid> truth;  // simulated runs: the world rasterised
+  int skipped_lines = 0;
+};
+
+// `.yaml`/`.yml`: a sim scenario (run headless, first laser); anything else: a CARMEN log (.gz
+// read directly). Throws InputError for bad files.
+MapSource LoadMapSource(const std::string& path, bool skip_malformed);
+// The drive of LoadMapSource(path)'s robot without running anything: a sim scenario's robot
+// (the scenario is loaded and validated), kCarmenLogDrive for a log (not read).
+DriveType MapSourceDrive(const std::string& path);
+
+}  // namespace dsloc
