@@ -17,10 +17,11 @@ std::string Pad(const std::string& s, std::size_t w) {
 }
 
 std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
+  constexpr char kSpecial[] = {',', '"', '\n', '\0'};  // a field holding one is quoted
+  if (s.find_first_of(kSpecial) == std::string::npos) return s;
+  std::string q(1, '"');
+  for (char c : s) q += c == '"' ? std::string(2, '"') : std::string(1, c);
+  return q + '"';
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ std::vector<std::string> Split(const std::string& s) {
   return out;
 }
 
-std::string Quote(const std::string& column) { return "\"" + column + "\""; }
+std::string Quote(const std::string& column) { return '"' + column + '"'; }
 
 class Statement {
  public:

@@ -4,6 +4,7 @@ dsloc_add_test(dsloc_scenarios_tests
     kidnap_event_test.cc
     localization_block_test.cc
     motion_script_test.cc
+    run_metrics_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios)
