@@ -9,6 +9,7 @@ target_sources(dsloc_scenarios PRIVATE
   closed_loop.cc
   expectations.cc
   log_replay.cc
+  map_build.cc
   map_source.cc
   run_metrics.cc
   run_scenario.cc

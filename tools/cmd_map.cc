@@ -12,6 +12,7 @@
 #include "core/io/map_server.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_compare.h"
+#include "scenarios/map_build.h"
 #include "scenarios/map_source.h"
 #include "tools/cli_common.h"
 
@@ -60,37 +61,26 @@ struct BuildOptions {
 int RunBuild(const BuildOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const MapSource src = LoadMapSource(o.input, o.skip_malformed);
-  MapBuilderParams p;
-  p.himm = o.himm == "original" ? OriginalHimm() : ModifiedHimm();
-  p.registrar.resolution = o.resolution;
-  p.registrar.matcher = o.matcher;
-  p.laser_mount = src.laser_mount;
-  // The map frame is the reference frame at the first scan, so that maps and trajectories
-  // compare with those of the reference poses directly.
-  p.initial_pose = src.reference.front();
-  p.registration = !o.no_registration && o.poses == "registered";
-  MapBuildResult r;
-  if (o.poses == "reference") {
-    r.poses = src.reference;
-    r.grid = GridFromPoses(src.inputs, r.poses, p);
-  } else {
-    const int n = static_cast<int>(src.inputs.size());
-    r = BuildMap(src.inputs, p, [n](int done, int) {
-      if (done % 100 == 0 || done == n)
-        std::cerr << "\rmap build: " << done << "/" << n << std::flush;
-    });
-    std::cerr << "\n";
-  }
+  MapBuildOptions mo;
+  mo.original_himm = o.himm == "original";
+  mo.reference_poses = o.poses == "reference";
+  mo.registration = !o.no_registration;
+  mo.matcher = o.matcher;
+  mo.resolution = o.resolution;
+  const int n = static_cast<int>(src.inputs.size());
+  mo.progress = [n](int done, int) {
+    if (done % 100 == 0 || done == n)
+      std::cerr << "\rmap build: " << done << "/" << n << std::flush;
+  };
+  const MapBuildReport report = BuildMapFromSource(src, mo);
+  if (!mo.reference_poses) std::cerr << "\n";
+  const MapBuildResult& r = report.map;
   SaveMapAtomically(r.grid, o.output);
   if (!o.trajectory.empty()) WriteTrajectoryCsv(o.trajectory, src, r.poses);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const TrajectoryError ate = CompareTrajectories(r.poses, src.reference);
-  std::optional<MapAgreement> truth;
-  std::size_t phantom = 0;  // occupied cells farther than 2 truth cells from any obstacle
-  if (src.truth) {
-    truth = CompareOccupied(r.grid, *src.truth);
-    phantom = truth->built_occupied - CompareOccupied(r.grid, *src.truth, 2).built_matched;
-  }
+  const TrajectoryError& ate = report.ate;
+  const std::optional<MapAgreement>& truth = report.truth;
+  const std::size_t phantom = report.phantom_cells;
   if (o.json) {
     Json j;
     j["input"] = o.input;

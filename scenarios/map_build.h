@@ -1,0 +1,38 @@
+// A map built from a map source (a CARMEN log or a simulated run): scan registration + HIMM, or
+// the scans placed at the reference poses, with the trajectory error against the reference poses
+// and, for simulated runs, the agreement with the true map.
+// Source: Lee & Chung (2006) Sec. II-C and Fig. 5; core/MAPPING.md.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "core/common/trajectory_error.h"
+#include "core/mapping/map_builder.h"
+#include "core/mapping/map_compare.h"
+#include "scenarios/map_source.h"
+
+namespace dsloc {
+
+struct MapBuildOptions {
+  bool original_himm = false;    // the paper's 0..15 HIMM with GRO, else the modified one
+  bool reference_poses = false;  // place the scans at the reference poses (no registration)
+  bool registration = true;      // false: odometry poses only
+  std::string matcher = "field";
+  double resolution = 0.05;  // m per cell
+  MapProgress progress;      // of the registration
+};
+
+struct MapBuildReport {
+  MapBuildResult map;
+  TrajectoryError ate;                // built poses vs the reference poses
+  std::optional<MapAgreement> truth;  // simulated runs: occupied cells vs the true map
+  std::size_t phantom_cells = 0;      // occupied cells farther than 2 truth cells from any obstacle
+};
+
+// The map frame is the reference frame at the first scan, so that maps and trajectories compare
+// with those of the reference poses directly.
+MapBuildReport BuildMapFromSource(const MapSource& source, const MapBuildOptions& options);
+
+}  // namespace dsloc
