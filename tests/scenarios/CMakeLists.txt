@@ -4,6 +4,7 @@ dsloc_add_test(dsloc_scenarios_tests
     kidnap_event_test.cc
     localization_block_test.cc
     motion_script_test.cc
+    run_metrics_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios)
@@ -27,7 +28,9 @@ foreach(scenario IN LISTS dsloc_example_scenarios)
 endforeach()
 
 # The sweep library (scenarios/sweep/).
-dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_scenarios)
+dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
+
+add_subdirectory(render)
 
 # Multi-seed rates of the paper scenarios: minutes, so labelled `long`.
 dsloc_add_test(dsloc_paper_rates_tests SOURCES paper_rates_test.cc LIBS dsloc_scenarios

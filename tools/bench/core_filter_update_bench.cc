@@ -8,8 +8,8 @@
 #include "core/filter/sample_init.h"
 #include "core/localizer/discrete_status_localizer.h"
 #include "core/raycast/ray_caster.h"
-#include "tests/support/synthetic_hall.h"
-#include "tests/support/synthetic_scan.h"
+#include "scenarios/synthetic/synthetic_hall.h"
+#include "scenarios/synthetic/synthetic_scan.h"
 #include "tools/bench/core_bench_support.h"
 
 namespace dsloc {
