@@ -12,7 +12,7 @@
 
 namespace dsloc {
 
-// Every value a scenario can set is in the key table (core/localizer/localizer_keys.h).
+// A scenario sets these through the key table (core/localizer/localizer_keys.h), but motion.
 struct LocalizerParams {
   StatusThresholds thresholds;  // 30 m^2, 50 %, 50 %, 10 % (the paper's values)
   SampleCountParams counts;     // 1000 while global, fewer while tracking

@@ -90,7 +90,9 @@ TEST(LocalizationBlock, EveryKeyOfTheTableRoundTripsThroughYaml) {
     const LocalizerParams p = Load(testing_files::WriteTemp("loc_one.yaml", line));
     EXPECT_DOUBLE_EQ(k.get(p), v) << line;
     for (const LocalizerKey& other : LocalizerKeys()) {
-      if (&other != &k) EXPECT_EQ(other.get(p), KeyDefault(other)) << line << other.name;
+      if (&other != &k) {
+        EXPECT_EQ(other.get(p), KeyDefault(other)) << line << other.name;
+      }
     }
     if (k.name.find('.') == std::string_view::npos) all += line;
   }
