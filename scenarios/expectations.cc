@@ -4,17 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
+
+#include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
-
-std::string Fixed(double v, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 void ReadWindow(YamlMap& m, double& from, double& until) {
   if (!m.Has("window")) return;
@@ -146,14 +141,15 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
                    (matched.empty() ? "the start" : matched) + ", never seen";
         break;
       }
-      matched =
-          FormatMarking(timeline[found].marking) + " at " + Fixed(timeline[found].time) + " s";
+      matched = FormatMarking(timeline[found].marking) + " at " +
+                FormatFixed(timeline[found].time) + " s";
       if (x.stay) {
         for (std::size_t i = found; i < timeline.size(); ++i) {
           if (!Contains(timeline[i].marking, x.places)) {
             r.pass = false;
-            r.detail = FormatMarking(x.places) + " reached at " + Fixed(timeline[found].time) +
-                       " s but left at " + Fixed(timeline[i].time) + " s for " +
+            r.detail = FormatMarking(x.places) + " reached at " +
+                       FormatFixed(timeline[found].time) + " s but left at " +
+                       FormatFixed(timeline[i].time) + " s for " +
                        FormatMarking(timeline[i].marking);
             break;
           }
@@ -167,29 +163,30 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
   }
   const UpdateRecord* last = records.empty() ? nullptr : &records.back();
   if (e.final_error_below) {
-    ExpectationResult r{"final position error < " + Fixed(*e.final_error_below) + " m", false, ""};
+    ExpectationResult r{"final position error < " + FormatFixed(*e.final_error_below) + " m", false,
+                        ""};
     if (last && last->position_error) {
       r.pass = *last->position_error < *e.final_error_below;
-      r.detail = "was " + Fixed(*last->position_error, 3) + " m";
+      r.detail = "was " + FormatFixed(*last->position_error, 3) + " m";
     } else {
       r.detail = "no published position at the end";
     }
     out.push_back(r);
   }
   if (e.final_angle_below_deg) {
-    ExpectationResult r{"final heading error < " + Fixed(*e.final_angle_below_deg) + " deg", false,
-                        ""};
+    ExpectationResult r{"final heading error < " + FormatFixed(*e.final_angle_below_deg) + " deg",
+                        false, ""};
     if (last && last->position_angle_error) {
       const double deg = *last->position_angle_error * 180.0 / std::numbers::pi;
       r.pass = deg < *e.final_angle_below_deg;
-      r.detail = "was " + Fixed(deg) + " deg";
+      r.detail = "was " + FormatFixed(deg) + " deg";
     } else {
       r.detail = "no published position at the end";
     }
     out.push_back(r);
   }
   if (e.max_error_below) {
-    ExpectationResult r{"max position error < " + Fixed(*e.max_error_below) + " m", true, ""};
+    ExpectationResult r{"max position error < " + FormatFixed(*e.max_error_below) + " m", true, ""};
     double worst = 0.0;
     int unknown = 0;
     for (const UpdateRecord& u : records) {
@@ -201,17 +198,17 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
       worst = std::max(worst, *u.position_error);
     }
     r.pass = worst < *e.max_error_below && unknown == 0;
-    r.detail = "max " + Fixed(worst, 3) + " m" +
+    r.detail = "max " + FormatFixed(worst, 3) + " m" +
                (unknown ? ", position unknown in " + std::to_string(unknown) + " updates" : "");
     out.push_back(r);
   }
   if (e.converge_before) {
-    ExpectationResult r{"first P16 before " + Fixed(*e.converge_before) + " s", false, ""};
+    ExpectationResult r{"first P16 before " + FormatFixed(*e.converge_before) + " s", false, ""};
     r.detail = "never in P16";
     for (const UpdateRecord& u : records) {
       if (std::find(u.marking.begin(), u.marking.end(), "P16") != u.marking.end()) {
         r.pass = u.time < *e.converge_before;
-        r.detail = "at " + Fixed(u.time) + " s";
+        r.detail = "at " + FormatFixed(u.time) + " s";
         break;
       }
     }
@@ -232,22 +229,23 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     std::string want;
     if (x.max_above) {
       r.pass = r.pass && hi > *x.max_above;
-      want += " max > " + Fixed(*x.max_above);
+      want += " max > " + FormatFixed(*x.max_above);
     }
     if (x.max_below) {
       r.pass = r.pass && hi < *x.max_below;
-      want += " max < " + Fixed(*x.max_below);
+      want += " max < " + FormatFixed(*x.max_below);
     }
     if (x.min_above) {
       r.pass = r.pass && lo > *x.min_above;
-      want += " min > " + Fixed(*x.min_above);
+      want += " min > " + FormatFixed(*x.min_above);
     }
     if (x.min_below) {
       r.pass = r.pass && lo < *x.min_below;
-      want += " min < " + Fixed(*x.min_below);
+      want += " min < " + FormatFixed(*x.min_below);
     }
     r.name += want;
-    r.detail = hi < lo ? "no update in the window" : "min " + Fixed(lo) + ", max " + Fixed(hi);
+    r.detail =
+        hi < lo ? "no update in the window" : "min " + FormatFixed(lo) + ", max " + FormatFixed(hi);
     if (hi < lo) r.pass = false;
     out.push_back(r);
   }

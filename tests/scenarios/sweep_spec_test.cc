@@ -43,6 +43,23 @@ TEST(SweepSpec, ExpandsScenarioMajorThenGridThenSeeds) {
   EXPECT_EQ(std::set<int>(ids.begin(), ids.end()).size(), jobs.size());
 }
 
+// A point's JSON text is its identity in the spec hash and the store: values as %.15g prints them.
+TEST(SweepSpec, PointJsonPrintsValuesAsFifteenDigits) {
+  const SweepPoint p = {
+      {"a", 0.1},  {"b", 2.5},      {"c", 1e-05}, {"d", 30.0}, {"e", 0.30000000000000004},
+      {"f", -7.0}, {"g", 1.0 / 3.0}};
+  std::string expected = "{";
+  for (const auto& [k, v] : p) {
+    expected += (expected.size() > 1 ? ",\"" : "\"") + k + "\":" + FormatValue(v);
+  }
+  expected += "}";
+  EXPECT_EQ(PointJson(p), expected);
+  EXPECT_EQ(PointJson(p),
+            "{\"a\":0.1,\"b\":2.5,\"c\":1e-05,\"d\":30,\"e\":0.3,\"f\":-7,"
+            "\"g\":0.333333333333333}");
+  EXPECT_EQ(PointJson({}), "{}");
+}
+
 TEST(SweepSpec, HashFollowsTheScenarioTextAndTheSeeds) {
   const std::string dir = TestDir();
   const std::string path = TinySpec(dir);
