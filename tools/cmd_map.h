@@ -1,5 +1,5 @@
 // `dsloc map build` (registration + HIMM from a log or a sim scenario) and `dsloc map compare`.
-// Source: dsloc issue 5; Lee & Chung (2006) Sec. II-C.
+// Source: core/MAPPING.md; Lee & Chung (2006) Sec. II-C.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 // `dsloc render`: a scenario's run rendered off-screen (OSMesa) to MP4, PNG frames or one PNG
-// snapshot. Source: dsloc issue 6 (headless rendering and video).
+// snapshot. Source: sim/render/README.md (headless rendering and video).
 #pragma once
 
 #include <CLI/CLI.hpp>

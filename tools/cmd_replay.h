@@ -1,6 +1,6 @@
 // `dsloc replay <log> --map map.yaml`: the discrete-status localizer on a recorded log from an
 // unknown start; marking timeline and pose error against the log's reference poses.
-// Source: dsloc issue 5; Lee & Chung (2006) Sec. III-IV.
+// Source: core/MAPPING.md (replay); Lee & Chung (2006) Sec. III-IV.
 #pragma once
 
 #include <CLI/CLI.hpp>

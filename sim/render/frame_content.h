@@ -1,6 +1,6 @@
 // What one rendered frame shows, as plain data: world geometry, robot, people, scan, particles,
 // poses with trails, path, goals, Petri-net marking, status measures, time and seed.
-// Source: dsloc issue 6 (headless rendering); the localizer fills its fields once it exists.
+// Source: sim/render/README.md (headless rendering); the localizer fills its fields once it exists.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Where things go in a frame: the world view (left) with its world-to-pixel mapping and the side
-// panel (right). Pixel rows grow downwards, world y upwards. Source: dsloc issue 6 layout.
+// panel (right). Pixel rows grow downwards, world y upwards. Source: sim/render/README.md layout.
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Overlapped frame production: render on the caller's thread, overlay and sink on a worker.
-// Source: dsloc issue 6 (overlap rendering, readback, encoding).
+// Source: sim/render/README.md (overlap rendering, readback, encoding).
 #include "sim/render/frame_pipeline.h"
 
 #include <algorithm>

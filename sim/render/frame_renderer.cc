@@ -1,5 +1,5 @@
 // Renders FrameContent to BGR images: GL scene, then the OpenCV overlay.
-// Source: dsloc issue 6.
+// Source: sim/render/README.md.
 #include "sim/render/frame_renderer.h"
 
 #include <opencv2/imgproc.hpp>

@@ -1,5 +1,5 @@
 // Renders FrameContent to BGR images: the GL scene (OSMesa, llvmpipe) then the overlay (side
-// panel, scale bar, legend) drawn with OpenCV on the read-back frame. Source: dsloc issue 6.
+// panel, scale bar, legend) drawn with OpenCV on the read-back frame. Source: sim/render/README.md.
 #pragma once
 
 #include <memory>

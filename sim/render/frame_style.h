@@ -1,5 +1,5 @@
 // The colours and pixel sizes of a rendered frame, shared by the GL scene, the panel and tests.
-// Source: dsloc issue 6 (what a frame shows); colours picked for contrast on a light floor.
+// Source: sim/render/README.md (what a frame shows); colours picked for contrast on a light floor.
 #pragma once
 
 #include "sim/render/vertex_batch.h"

@@ -1,5 +1,5 @@
 // Turns a FrameContent into the vertex batches of one frame.
-// Source: dsloc issue 6 (what a frame shows).
+// Source: sim/render/README.md (what a frame shows).
 #include "sim/render/scene_builder.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Builds FrameContent from a running Simulation by observing it.
-// Source: dsloc issue 6.
+// Source: sim/render/README.md (simulation-only frames).
 #include "sim/render/sim_frame_recorder.h"
 
 #include <utility>

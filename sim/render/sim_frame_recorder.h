@@ -1,6 +1,6 @@
 // Builds FrameContent from a running Simulation by observing it (const access only): robot,
 // people, the latest scan of each laser, true and odometry poses with trails. The localizer's
-// fields (particles, estimate, marking, measures) stay empty. Source: dsloc issue 6.
+// fields (particles, estimate, marking, measures) stay empty. Source: sim/render/README.md.
 #pragma once
 
 #include <cstdint>

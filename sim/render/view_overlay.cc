@@ -1,5 +1,5 @@
 // Text and marks drawn over the world view after read-back: the scale bar and a colour legend.
-// Source: dsloc issue 6 (scale bar); OpenCV text drawing.
+// Source: sim/render/README.md (scale bar); OpenCV text drawing.
 #include "sim/render/view_overlay.h"
 
 #include <cmath>

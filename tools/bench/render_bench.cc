@@ -1,6 +1,6 @@
 // Benchmark: frames per second of render + MP4 (mp4v) encode at 1280x720 of the real closed-loop
 // fig6_global_to_local state: 1000 samples (global search), Jinny's 181-beam scan with corrupted
-// flags, marking, measures, goals (issue 6: bar >= 100 fps, target >= 200 fps). Source: dsloc.
+// flags, marking, measures, goals (figures in PERFORMANCE.md). Source: dsloc.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
