@@ -1,5 +1,5 @@
 // Turns a FrameContent into the vertex batches of one frame (painter's order): static world,
-// then trails and path, beams, and everything on top. Source: sim/render/README.md (what a frame shows).
+// then trails and path, beams, and everything on top. Source: sim/render/README.md.
 #pragma once
 
 #include "sim/render/frame_content.h"

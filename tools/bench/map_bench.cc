@@ -1,5 +1,5 @@
 // Benchmarks of map building: registration per scan as the reference grows, and the whole Intel
-// Research Lab log. Source: core/MAPPING.md (the cost must not grow quadratically with the scan count).
+// Research Lab log. Source: core/MAPPING.md (cost linear in the scan count).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
