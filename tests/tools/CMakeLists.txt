@@ -1,5 +1,6 @@
 dsloc_add_test(dsloc_cli_tests
   SOURCES
+    cli_keys_test.cc
     cli_net_test.cc
     cli_run_test.cc
     cli_sim_test.cc
