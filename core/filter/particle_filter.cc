@@ -90,16 +90,15 @@ UpdateResult ParticleFilter::Update(const Observation& obs, const Similarity& si
     result.degenerate = true;  // no weight at all
     return result;
   }
-  const std::vector<double> scores = similarity.Score(obs, SensorPoses());
-  std::vector<double> combined(samples_.size());
-  for (std::size_t i = 0; i < samples_.size(); ++i) combined[i] = samples_[i].weight * scores[i];
-  const NormalizedWeights w = Normalize(combined);  // eq. (1): w_i <- eta w_i p(o | s_i, m)
+  std::vector<double> likelihood = similarity.Score(obs, SensorPoses());  // p(o | s_i, m)
+  UpdateScoreAverages(likelihood);
+  for (std::size_t i = 0; i < samples_.size(); ++i) likelihood[i] *= samples_[i].weight;
+  const NormalizedWeights w = Normalize(likelihood);  // eq. (1): w_i <- eta w_i p(o | s_i, m)
   result.degenerate = w.degenerate;
   if (!w.degenerate) {
     const auto top = std::max_element(w.weights.begin(), w.weights.end());  // first on ties
     best_ = samples_[static_cast<std::size_t>(top - w.weights.begin())].pose;
   }
-  UpdateScoreAverages(scores);
   for (std::size_t i = 0; i < samples_.size(); ++i) samples_[i].weight = w.weights[i];
   result.effective_sample_size = EffectiveSampleSize(w.weights);
 

@@ -46,6 +46,9 @@ struct StatusReport {
   bool dynamic = false;   // t4 DE (else t3 SE)
 };
 
+// The situation of eq. (7) and Sec. III-D/E: global if v(s) > t.variance_m2, reliable if
+// reliability >= t.reliability_percent, dynamic if corruption > t.corruption_percent. A NaN
+// measure (not known yet) compares false: not global, not reliable, static.
 StatusReport EvaluateStatus(double variance_m2, double reliability_percent,
                             double corruption_percent, bool polygonal, const StatusThresholds& t);
 

@@ -9,6 +9,7 @@ dsloc_add_test(dsloc_core_tests
     filter/resampling_test.cc
     filter/sample_mode_test.cc
     map/occupancy_grid_test.cc
+    raycast/grid_walk_test.cc
     raycast/ray_cast_exact_test.cc
     raycast/ray_cast_marching_test.cc
     raycast/ray_cast_range_image_test.cc

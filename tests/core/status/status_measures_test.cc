@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace dsloc {
 namespace {
@@ -87,6 +88,23 @@ TEST(EvaluateStatus, PaperThresholds) {
   EXPECT_TRUE(c.reliable);
   EXPECT_TRUE(c.dynamic);
   EXPECT_FALSE(EvaluateStatus(1.0, 99.0, 49.8, false, t).dynamic);
+}
+
+// The localizer evaluates before the update with only the corruption ratio (NaN while the
+// position is unknown) and after it with every measure: an unknown measure compares false.
+TEST(EvaluateStatus, UnknownMeasuresCompareFalse) {
+  const StatusThresholds t;
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  const StatusReport before = EvaluateStatus(unknown, unknown, unknown, true, t);
+  EXPECT_FALSE(before.global);
+  EXPECT_FALSE(before.reliable);
+  EXPECT_FALSE(before.dynamic);  // no dead-reckoning pose: static (t3)
+  EXPECT_TRUE(before.polygonal);
+  EXPECT_TRUE(std::isnan(before.corruption_percent));
+  EXPECT_TRUE(EvaluateStatus(unknown, unknown, 50.1, false, t).dynamic);
+  EXPECT_FALSE(EvaluateStatus(30.0, 50.0, 50.0, false, t).global);  // thresholds: > , >=, >
+  EXPECT_TRUE(EvaluateStatus(30.0, 50.0, 50.0, false, t).reliable);
+  EXPECT_FALSE(EvaluateStatus(30.0, 50.0, 50.0, false, t).dynamic);
 }
 
 }  // namespace
