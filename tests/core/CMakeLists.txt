@@ -7,6 +7,7 @@ dsloc_add_test(dsloc_core_tests
     filter/motion_model_test.cc
     filter/particle_filter_test.cc
     filter/resampling_test.cc
+    filter/sample_init_test.cc
     filter/sample_mode_test.cc
     map/occupancy_grid_test.cc
     raycast/grid_walk_test.cc
@@ -23,6 +24,7 @@ dsloc_add_test(dsloc_localizer_tests
   SOURCES
     localizer/central_claim_test.cc
     localizer/discrete_status_localizer_test.cc
+    localizer/localizer_places_test.cc
     localizer/lost_detector_test.cc
   LIBS dsloc_core dsloc_core_io)
 

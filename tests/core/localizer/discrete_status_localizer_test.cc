@@ -11,8 +11,6 @@
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <regex>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,7 +19,6 @@
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/localizer_params.h"
 #include "core/map/occupancy_grid.h"
-#include "core/petri/localization_net.h"
 #include "core/raycast/ray_caster.h"
 #include "tests/support/pose_matchers.h"
 
@@ -280,41 +277,6 @@ TEST(DiscreteStatusLocalizerLost, LongerBeamsBelowLostLongPercentDoNotRespread) 
     EXPECT_TRUE(Marked(step, "P7"));
     EXPECT_GT(step.long_percent, 20.0);
   }
-}
-
-// Every place and event the localizer uses must exist in the given net; the error names it.
-TEST(DiscreteStatusLocalizerNet, ANetWithoutAPlaceOrEventTheLocalizerUsesIsRejected) {
-  const OccupancyGrid room = AsymmetricRoom();
-  const auto expect_rejected = [&room](const std::string& text, const std::string& missing) {
-    LoadedPetriNet net = ParsePetriNetYaml(text, "edited net");
-    try {
-      DiscreteStatusLocalizer(room, std::nullopt, std::move(net.net), std::move(net.initial),
-                              RoomParams(), 1);
-      ADD_FAILURE() << "accepted a net without " << missing;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), ::testing::HasSubstr("'" + missing + "'")) << e.what();
-    }
-  };
-  const std::string text(LocalizationNetYamlText());
-  expect_rejected(std::regex_replace(text, std::regex("\\bP8\\b"), "P8x"), "P8");
-  expect_rejected(std::regex_replace(text, std::regex("\\bP16\\b"), "P16x"), "P16");
-  expect_rejected(std::regex_replace(text, std::regex("event: Nrel\\b"), "event: NotRel"), "Nrel");
-  expect_rejected(std::regex_replace(text, std::regex("event: InitialPose\\b"), "event: Init"),
-                  "InitialPose");
-  LoadedPetriNet net = ParsePetriNetYaml(text, "unedited net");
-  EXPECT_NO_THROW(DiscreteStatusLocalizer(room, std::nullopt, std::move(net.net),
-                                          std::move(net.initial), RoomParams(), 1));
-}
-
-// Out-of-range filter and lost-detector parameters are refused at construction.
-TEST(DiscreteStatusLocalizerNet, OutOfRangeParametersAreRejected) {
-  const OccupancyGrid room = AsymmetricRoom();
-  LocalizerParams p = RoomParams();
-  p.resample_ess_fraction = 2.0;
-  EXPECT_THROW(MakeLocalizer(room, p, std::nullopt), std::invalid_argument);
-  p = RoomParams();
-  p.lost_long_percent = -5.0;
-  EXPECT_THROW(MakeLocalizer(room, p, std::nullopt), std::invalid_argument);
 }
 
 }  // namespace
