@@ -52,8 +52,7 @@ struct LocalizerParams {
   double inconsistent_long_percent = 10.0;
   // Beyond the paper: above this percentage of longer beams the estimate counts as lost while
   // tracking even when it is reliable (P7): a look-alike place can explain most beams, but people
-  // never lengthen one. Measured on fig6 traces: 4.5 % median, 14.5 % p99 while within 0.3 m of
-  // the true pose; 17 % median at a wrong place.
+  // never lengthen one (the measured shares on fig6 traces: core/LOCALIZER.md).
   double lost_long_percent = 20.0;
   // Beyond the paper: Augmented MCL (Thrun et al., PR Table 8.3, as AMCL's recovery_alpha_*).
   // Short- and long-term averages of the mean sample score; at each resampling a fraction

@@ -33,10 +33,7 @@ struct RangeImageParams {
 // may clip), the cells from 2 before to 3 after that edge are walked exactly; with no accepted
 // candidate the walk continues to the wall. Error: only too-long ranges, when the real ray
 // (up to ~stride cells and half a bin away from the stored rays) is first blocked by an edge no
-// stored ray sees. Measured on the hall workload (1000 poses x 181 beams,
-// tests/core/raycast/ray_cast_range_image_test.cc and core_ray_cast_bench): defaults (stride 2, 360
-// bins, one position) 0.46-0.5 % of beams off by > 0.10 m, p99 0, mean 0.02 m; four positions
-// 0.24 %; stride 2, 720 bins, four positions 0.09 %, p99.9 0 (53 MB, about 2.5x slower). Origins
+// stored ray sees (the measured error by parameters: PERFORMANCE.md, Ray casting). Origins
 // outside the grid or in occupied cells, and rays whose stored rays all leave the grid, use the
 // exact cell walk (ExactRayCaster semantics).
 class RangeImageRayCaster final : public RayCaster {

@@ -36,7 +36,7 @@ TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   EXPECT_GE(pass, 17);
 }
 
-// Kidnapping (issue #4): tracking, carried elsewhere at 20 s, lost, respread, localised again
+// Kidnapping: tracking, carried elsewhere at 20 s, lost, respread, localised again
 // with a final error below 0.10 m / 3 deg. Measured at f3192d5: seeds 1..20 17/20, 1..100
 // 82/100, 101..200 89/100 (before the estimate fix 19, 92; failures: a look-alike place 5-19 m
 // off, or the search not over by the end of the run, 70 s after the kidnap). The floor is the

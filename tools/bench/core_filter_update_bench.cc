@@ -1,5 +1,5 @@
 // Benchmark: one full filter update (1000 samples x 181 beams) per similarity and ray caster.
-// Source: issue 3 performance bar (RISF update <= 4 ms on one core; ratio to the RM baseline).
+// Source: ParticleFilter::Update as the localizer runs it; ratio to RM baseline (PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
 #include <string>

@@ -1,5 +1,5 @@
-// Benchmark: reference-range ray casting per method on the issue's hall workload.
-// Source: issue 3 workload (10 m x 35 m hall at 0.05 m, 1000 poses, 181 beams over 180 deg, 25 m).
+// Benchmark: reference-range ray casting per method on the hall workload.
+// Source: 10 m x 35 m hall at 0.05 m, 1000 poses, 181 beams over 180 deg, 25 m (PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

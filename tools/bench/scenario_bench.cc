@@ -1,5 +1,5 @@
 // Benchmark: the whole fig6_global_to_local run headless (sim + localizer + net + behaviours),
-// reported as simulated seconds per wall second (issue: >= 20x real time, target >= 100x).
+// reported as simulated seconds per wall second (figures in PERFORMANCE.md).
 // Source: dsloc benchmarks (Google Benchmark).
 #include <benchmark/benchmark.h>
 

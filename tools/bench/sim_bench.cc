@@ -1,5 +1,5 @@
 // Benchmark: one simulated second of the exhibition hall with 50 walking pedestrians and Jinny's
-// 181-beam LRF at 10 Hz (issue: >= 200x real time on one core; Stage reports ~1000x).
+// 181-beam LRF at 10 Hz (figures in PERFORMANCE.md; Stage reports ~1000x).
 // Source: dsloc benchmarks (Google Benchmark).
 #include <benchmark/benchmark.h>
 

@@ -168,7 +168,7 @@ TEST(CentralClaim, TrackingWithCorruptedBeams) {
 // within 0.5 m and 0.2 rad. Measured (N = 5): clean RISF 2/5, Gaussian product 2/5; at 30 %
 // RISF 2/5, product 0/5. Neither converges reliably here even on clean scans (about 0.2 samples
 // start within the success region; the motion noise is small), so this is a recorded measurement
-// with no assertion; see the issue report (open: a longer, more exploratory global experiment).
+// with no assertion (open: a longer, more exploratory global experiment).
 TEST(CentralClaim, GlobalLocalisationWithCorruptedBeams) {
   constexpr int kSeeds = 5;
   for (double fraction : {0.0, 0.3}) {

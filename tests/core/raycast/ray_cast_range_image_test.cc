@@ -1,5 +1,5 @@
 // Tests of the range-image ray caster: hand geometry, edge cases, batch = single, error bound.
-// Source: issue 3 ray-casting tests; the bar is p99 <= 0.10 m against the exact method.
+// Source: core/raycast/ray_cast_range_image.h; the bar is p99 <= 0.10 m against the exact method.
 #include "core/raycast/ray_cast_range_image.h"
 
 #include <gtest/gtest.h>
@@ -76,7 +76,7 @@ TEST(RangeImageRayCaster, BatchEqualsSingleRays) {
   EXPECT_EQ(c.Scan(poses[0], fan), std::vector<double>(batch.begin(), batch.begin() + 181));
 }
 
-// The issue's bar for the fast method: p99 absolute error <= 0.10 m against the exact method
+// The bar for a fast method: p99 absolute error <= 0.10 m against the exact method
 // on random free poses of the hall with the paper's 181-beam, 25 m fan.
 TEST(RangeImageRayCaster, ErrorAgainstExactOnRandomHallPoses) {
   const OccupancyGrid g = SyntheticHall();

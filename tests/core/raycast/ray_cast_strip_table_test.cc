@@ -68,7 +68,7 @@ TEST(StripTableRayCaster, BatchEqualsSingleRays) {
   EXPECT_EQ(c.Scan(poses[0], fan), std::vector<double>(batch.begin(), batch.begin() + 181));
 }
 
-// The bar for the fast method: p99 absolute error <= 0.10 m against the exact method
+// The bar for a fast method: p99 absolute error <= 0.10 m against the exact method
 // on random free poses of the hall with the paper's 181-beam, 25 m fan.
 TEST(StripTableRayCaster, ErrorAgainstExactOnRandomHallPoses) {
   const OccupancyGrid g = SyntheticHall();
