@@ -1,8 +1,8 @@
 # core/: the localization library, one static library per folder (no Box2D, GL, file formats or
 # clock outside io/). Links, innermost first:
-#   common <- map <- features <- raycast <- sensor_model <- filter <- status <- localizer
-#   map, features, raycast, sensor_model <- mapping;  common <- petri;  map <- planning
-#   map, features, petri <- io
+#   common <- map <- features <- raycast <- sensor_model <- filter
+#   features <- status;  filter, status, petri <- localizer;  sensor_model <- mapping
+#   map <- planning;  features, petri <- io;  petri stands alone
 add_subdirectory(common)
 add_subdirectory(map)
 add_subdirectory(features)

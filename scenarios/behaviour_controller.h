@@ -1,6 +1,6 @@
-// Turns the net's behaviour (P12 planned path tracking, P13 random motion) into velocity
-// commands: A* to the scenario's goals from the published position, pure pursuit along the path,
-// a scan-only wander with obstacle avoidance. Source: Lee & Chung (2006) Sec. III-C; core/planning.
+// Turns the net's behaviour (P12 planned path tracking, P13 random motion) into velocity commands:
+// A* to the goals from the published position, pure pursuit along the path, a scan-only wander.
+// Source: Lee & Chung (2006) Sec. III-C; core/planning (A*, pure pursuit, random explorer).
 #pragma once
 
 #include <optional>

@@ -1,7 +1,6 @@
-// A closed-loop run with every expectation of its scenario checked, the comparison with the
-// always-update run (`beats_always_update`) included: what `dsloc run` and a sweep job both run.
-// Source: dsloc scenario schema (scenarios/README.md); Lee & Chung (2006) Fig. 8 (with and
-// without the discrete-status scheme).
+// A closed-loop run with every expectation of its scenario checked (`beats_always_update` too):
+// what `dsloc run` and a sweep job both run.
+// Source: scenarios/README.md (`expect:` keys); Lee & Chung (2006) Fig. 8 (with/without scheme).
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
 // The closed loop of a scenario: sim step -> sensors -> localizer -> net -> behaviour -> sim,
 // in integer ticks, deterministic. Records every localizer update and checks the expectations.
-// Source: Lee & Chung (2006) Fig. 2 (localization overview); dsloc determinism rules.
+// Source: Lee & Chung (2006) Fig. 2 (localization overview); README.md (Architecture, Determinism).
 #pragma once
 
 #include <cstdint>

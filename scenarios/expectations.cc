@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/petri/localization_net.h"
 #include "sim/trace_format.h"
 
 namespace dsloc {
@@ -206,7 +207,8 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     ExpectationResult r{"first P16 before " + FormatFixed(*e.converge_before) + " s", false, ""};
     r.detail = "never in P16";
     for (const UpdateRecord& u : records) {
-      if (std::find(u.marking.begin(), u.marking.end(), "P16") != u.marking.end()) {
+      if (std::find(u.marking.begin(), u.marking.end(), net_place::kFromLocalizer) !=
+          u.marking.end()) {
         r.pass = u.time < *e.converge_before;
         r.detail = "at " + FormatFixed(u.time) + " s";
         break;

@@ -1,6 +1,6 @@
-// What a scenario asserts about its run: an ordered marking sequence in the de-duplicated
-// marking trace, pose-error bounds, status-measure peaks, time to convergence; the checker and
-// its readable report. Source: dsloc scenario schema; markings of Lee & Chung (2006) Figs. 6, 8.
+// What a scenario asserts about its run (marking sequence in the de-duplicated marking trace,
+// pose-error bounds, status-measure peaks, time to convergence); the checker and its report.
+// Source: scenarios/README.md (`expect:` keys); markings of Lee & Chung (2006) Figs. 6, 8.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,5 @@
-// A map built from a map source (a CARMEN log or a simulated run): scan registration + HIMM, or
-// the scans placed at the reference poses, with the trajectory error against the reference poses
-// and, for simulated runs, the agreement with the true map.
+// A map built from a map source (CARMEN log or simulated run), by scan registration + HIMM or from
+// the reference poses, with trajectory error and, for simulations, agreement with the true map.
 // Source: Lee & Chung (2006) Sec. II-C and Fig. 5; core/MAPPING.md.
 #pragma once
 

@@ -36,6 +36,11 @@ MapSource FromSim(const std::string& path) {
       out.times.push_back(sim.time());
     }
   }
+  if (out.inputs.empty()) {
+    throw InputError(path +
+                     ": the run gives no laser scans (expected a robot with a laser and a "
+                     "duration of at least one scan period)");
+  }
   out.truth = sim.world().Rasterize(0.05, 0.5);
   return out;
 }

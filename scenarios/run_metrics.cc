@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/petri/localization_net.h"
+
 namespace dsloc {
 
 RunMetrics MeasureRun(const RunResult& r) {
@@ -21,7 +23,8 @@ RunMetrics MeasureRun(const RunResult& r) {
       m.min_reliability_percent = std::min(
           m.min_reliability_percent.value_or(u.reliability_percent), u.reliability_percent);
     }
-    if (std::find(u.marking.begin(), u.marking.end(), "P11") != u.marking.end()) ++skipped;
+    if (std::find(u.marking.begin(), u.marking.end(), net_place::kSkipUpdate) != u.marking.end())
+      ++skipped;
   }
   if (!r.records.empty()) {
     m.final_error_m = r.records.back().update.position_error;

@@ -1,5 +1,5 @@
-// dsloc: the command-line program (sim, and later run, net, render, map, replay, sweep).
-// Source: dsloc CLI conventions: exit 0 ok, 1 expectation failed, 2 bad input.
+// dsloc: the command-line program (run, sim, render, net, map, replay, sweep, keys).
+// Source: README.md (Using it; exit 0 ok, 1 expectation failed, 2 bad input).
 #include <CLI/CLI.hpp>
 
 #include <exception>

@@ -114,6 +114,11 @@ UpdateResult ParticleFilter::Update(const Observation& obs, const Similarity& si
   result.random_samples = fresh ? RandomSampleCount() : 0;
   if (result.random_samples > 0) {
     const SampleSet drawn = fresh(result.random_samples);
+    if (drawn.size() != static_cast<std::size_t>(result.random_samples)) {
+      throw std::logic_error("ParticleFilter::Update: fresh samples drew " +
+                             std::to_string(drawn.size()) + " of " +
+                             std::to_string(result.random_samples));
+    }
     std::copy(drawn.begin(), drawn.end(), samples_.end() - result.random_samples);
     for (Sample& q : samples_) q.weight = 1.0 / static_cast<double>(samples_.size());
   }

@@ -9,6 +9,7 @@
 
 #include "core/filter/sample_init.h"
 #include "core/filter/sample_mode.h"
+#include "core/filter/sample_variance.h"
 #include "core/localizer/scan_informed_spread.h"
 #include "core/petri/localization_net.h"
 #include "core/status/status_measures.h"

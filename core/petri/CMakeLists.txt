@@ -16,5 +16,4 @@ dsloc_library(dsloc_petri
     marking.cc
     net_state.cc
     petri_net.cc
-    ${CMAKE_CURRENT_BINARY_DIR}/localization_net_text.cc
-  PUBLIC dsloc_common)
+    ${CMAKE_CURRENT_BINARY_DIR}/localization_net_text.cc)

@@ -1,7 +1,6 @@
-// Random motion with obstacle avoidance (behaviour P13): drive straight legs of random length,
-// turn towards open space when something is ahead. Uses only the scan, never a pose.
-// Source: Lee & Chung (2006) Sec. IV-B ("explored the environment randomly"); a Braitenberg-style
-// wander behaviour.
+// Random motion with obstacle avoidance (behaviour P13): straight legs of random length, turning
+// towards open space when something is ahead; uses only the scan, never a pose.
+// Source: Lee & Chung (2006) Sec. IV-B ("explored the environment randomly"); Braitenberg wander.
 #pragma once
 
 #include "core/common/laser_scan.h"

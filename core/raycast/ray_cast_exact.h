@@ -2,7 +2,7 @@
 // Source: Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (Eurographics 1987).
 #pragma once
 
-#include "core/raycast/internal/occupancy_mask.h"
+#include "core/raycast/occupancy_mask.h"
 #include "core/raycast/ray_caster.h"
 
 namespace dsloc {
@@ -19,7 +19,7 @@ class ExactRayCaster final : public RayCaster {
  private:
   double resolution_;
   GridFrame frame_;
-  raycast_internal::OccupancyMask mask_;
+  OccupancyMask mask_;
 };
 
 }  // namespace dsloc

@@ -37,7 +37,7 @@ long FloorToLong(double x) {
 // from the nearest occupied centre is at least D - sqrt(2) from every occupied cell, so a step of
 // D - 1.5 (>= 1 cell when D >= 2.5) cannot jump over one; near walls it walks cell by cell (DDA),
 // which is exact.
-std::uint16_t FirstFace(const raycast_internal::OccupancyMask& occ, const DistanceField& field,
+std::uint16_t FirstFace(const OccupancyMask& occ, const DistanceField& field,
                         Vec2 o, Vec2 d) {
   const int w = occ.width(), h = occ.height();
   int ix = static_cast<int>(FloorToLong(o.x)), iy = static_cast<int>(FloorToLong(o.y));

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/raycast/internal/occupancy_mask.h"
+#include "core/raycast/occupancy_mask.h"
 #include "core/raycast/ray_cast_exact.h"
 #include "core/raycast/ray_caster.h"
 
@@ -81,7 +81,7 @@ class RangeImageRayCaster final : public RayCaster {
   GridFrame frame_;
   ExactRayCaster exact_;
   double t_limit_;  // cells; a face line crossed farther away lies outside the grid
-  raycast_internal::OccupancyMask mask_;
+  OccupancyMask mask_;
   std::vector<std::uint16_t> faces_;  // [(v * lattice_w_ + u) * bins + k]
 };
 

@@ -6,8 +6,6 @@
 #include <vector>
 
 #include "core/common/laser_scan.h"
-#include "core/filter/sample_set.h"
-#include "core/filter/sample_variance.h"
 #include "core/features/scan_lines.h"
 
 namespace dsloc {

@@ -1,4 +1,4 @@
-# Kidnapped robot (not in the paper; issue #4). Jinny starts from a known pose (P14 -> P16/P12)
+# Kidnapped robot (not in the paper). Jinny starts from a known pose (P14 -> P16/P12)
 # and tracks planned paths up the hall; at 20 s it is carried to the far end and turned round
 # (teleported: the odometry does not notice). The scan no longer fits the estimate, the lost
 # detector spreads the samples again, the net leaves P16 for P6/P17 and random motion (P13), and

@@ -1,6 +1,6 @@
-// Runs a closed-loop scenario exactly as RunClosedLoop does and hands out frames with the live
-// localizer state (particles, estimate, marking, measures, path, goals, corrupted beams) at
-// video frame times, by observing the loop only. Source: scenarios/closed_loop.h.
+// Runs a closed-loop scenario exactly as RunClosedLoop does, observing the loop only, and hands out
+// frames at video frame times with the live localizer state (particles, estimate, marking, ...).
+// Source: sim/render/README.md (closed-loop scenarios); scenarios/closed_loop.h.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
-// Runs a scenario's simulation exactly as RunSim does and hands out a frame at each video frame
-// time, by observing the Simulation (never mutating it): the trace hash does not depend on
-// rendering. Source: dsloc rendering rules (video time follows simulation time).
+// Runs a scenario's simulation exactly as RunSim does and hands out a frame per video frame time,
+// observing the Simulation (never mutating it): the trace hash does not depend on rendering.
+// Source: sim/render/README.md (rendering only reads the simulation); README.md (Determinism).
 #pragma once
 
 #include <cstdint>

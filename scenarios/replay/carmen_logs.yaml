@@ -1,5 +1,5 @@
 # Localizer parameters for `dsloc replay <log> --map map.yaml --localization this.yaml` on the
-# CARMEN logs of ../shared/datasets/carmen (Intel, ACES, Freiburg 101): one scan every 1-3 s and
+# CARMEN logs of DSLOC_DATASETS_DIR/carmen (Intel, ACES, Freiburg 101): one scan every 1-3 s and
 # up to 1 m / 30 deg of odometry between two scans. The keys are those of a scenario's
 # `localization:` block (scenarios/README.md); anything not given keeps the library default.
 thresholds:

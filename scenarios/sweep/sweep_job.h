@@ -1,6 +1,6 @@
 // One sweep job: the base scenario with the job's overrides and seed, run closed-loop, its
 // expectations checked (including the always-update comparison) and its metrics computed.
-// Source: dsloc sweep schema (scenarios/sweeps/README.md); `dsloc run` semantics.
+// Source: scenarios/sweeps/README.md (sweep schema); scenarios/checked_run.h (`dsloc run`).
 #pragma once
 
 #include <cstdint>

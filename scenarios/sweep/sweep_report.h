@@ -1,7 +1,6 @@
-// Summaries of a sweep store: per scenario, parameter and value, the success rate and the
-// 10/50/90 % quantiles of every kept metric; as a text table and as CSV.
-// Source: dsloc sweep schema (scenarios/sweeps/README.md); quantiles by linear interpolation
-// between order statistics (Hyndman & Fan 1996, definition 7).
+// Summaries of a sweep store: per scenario, parameter and value, the success rate and 10/50/90 %
+// quantiles (linear interpolation) of every kept metric, as a text table and as CSV.
+// Source: scenarios/sweeps/README.md (sweep schema, store); Hyndman & Fan (1996), definition 7.
 #pragma once
 
 #include <optional>

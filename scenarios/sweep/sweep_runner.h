@@ -1,6 +1,6 @@
 // Runs the pending jobs of a sweep on N forked worker processes that take jobs from a shared
 // counter and commit each result to the store themselves; progress reported to a callback.
-// Source: POSIX fork/waitpid, Linux prctl(PR_SET_PDEATHSIG); dsloc determinism rules.
+// Source: POSIX fork/waitpid, Linux prctl(PR_SET_PDEATHSIG); README.md (Determinism).
 #pragma once
 
 #include <functional>

@@ -1,6 +1,6 @@
 // Overlapped frame production: the caller's thread renders (GL scene, read-back, overlay) into a
-// pool of frames while a worker thread hands them to a sink (the encoder), strictly in submission
-// order through a bounded queue. Source: sim/render/README.md (overlap, readback, encoding).
+// pool of frames, a worker thread hands them to a sink (encoder) in order via a bounded queue.
+// Source: sim/render/README.md (frame_pipeline.h: overlap, read-back, encoding).
 #pragma once
 
 #include <condition_variable>

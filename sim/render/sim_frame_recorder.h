@@ -1,6 +1,6 @@
-// Builds FrameContent from a running Simulation by observing it (const access only): robot,
-// people, the latest scan of each laser, true and odometry poses with trails. The localizer's
-// fields (particles, estimate, marking, measures) stay empty. Source: sim/render/README.md.
+// Builds FrameContent from a running Simulation by const observation: robot, people, latest scan
+// per laser, true and odometry poses with trails; the localizer's fields stay empty.
+// Source: sim/render/README.md (frame_content.h, SimFrameRecorder).
 #pragma once
 
 #include <cstdint>

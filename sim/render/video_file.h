@@ -1,6 +1,6 @@
-// An MP4 (or MKV/AVI) file written through OpenCV's VideoWriter with the FFmpeg backend, into a
-// temporary name beside the target that is renamed on Commit, so a failed run never leaves a
-// partial file in place of an existing one. Source: OpenCV videoio (cv::VideoWriter, CAP_FFMPEG).
+// An MP4 (or MKV/AVI) file written by OpenCV's VideoWriter (FFmpeg backend) into a temporary name
+// renamed on Commit, so a failed run never leaves a partial file in place of an existing one.
+// Source: OpenCV videoio (cv::VideoWriter, CAP_FFMPEG); sim/render/README.md (video_file.h).
 #pragma once
 
 #include <cstdint>

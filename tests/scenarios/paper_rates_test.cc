@@ -20,7 +20,7 @@ bool AllPass(const RunResult& r) {
   return true;
 }
 
-// Issue bar: 95 of 100 seeds. Measured at f3192d5 (estimate fix, lost_long_percent 20): seeds
+// Required bar: 95 of 100 seeds. Measured at f3192d5 (estimate fix, lost_long_percent 20): seeds
 // 1..20 18/20, 1..100 95/100, 101..200 96/100 (before the fix 20, 90 and 95; before the spread and
 // the stalled-skip rule 68 of 1..100). The floor is the 1..20 measurement less a margin; it only
 // guards against regressions, not the bar (`dsloc run ... --seed N` measures that).

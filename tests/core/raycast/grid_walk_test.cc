@@ -1,12 +1,12 @@
 // Tests of the ray casters' private grid walk (DDA) and occupancy mask.
-// Source: core/raycast/internal/grid_walk.h, core/raycast/internal/occupancy_mask.h.
+// Source: core/raycast/internal/grid_walk.h, core/raycast/occupancy_mask.h.
 #include "core/raycast/internal/grid_walk.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/raycast/internal/occupancy_mask.h"
+#include "core/raycast/occupancy_mask.h"
 
 namespace dsloc::raycast_internal {
 namespace {

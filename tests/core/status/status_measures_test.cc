@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/filter/sample_variance.h"
+
 namespace dsloc {
 namespace {
 

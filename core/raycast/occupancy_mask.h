@@ -1,4 +1,4 @@
-// The occupancy mask the ray casters walk: one byte per cell, 1 = occupied (private header).
+// The occupancy mask the ray casters store and walk: one byte per cell, 1 = occupied.
 // Source: dsloc; the casters' common semantics in core/raycast/ray_caster.h.
 #pragma once
 
@@ -8,7 +8,7 @@
 
 #include "core/map/occupancy_grid.h"
 
-namespace dsloc::raycast_internal {
+namespace dsloc {
 
 // Row-major like the grid; free and unknown cells are transparent (0).
 class OccupancyMask {
@@ -40,4 +40,4 @@ class OccupancyMask {
   std::vector<std::uint8_t> occupied_;
 };
 
-}  // namespace dsloc::raycast_internal
+}  // namespace dsloc
