@@ -2,6 +2,8 @@
 // Source: Lee & Chung (2006) Sec. II-C and Fig. 5; core/MAPPING.md.
 #include "scenarios/map_build.h"
 
+#include "sim/trace_format.h"
+
 namespace dsloc {
 
 MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o) {
@@ -26,6 +28,18 @@ MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o
         out.truth->built_occupied - CompareOccupied(out.map.grid, *src.truth, 2).built_matched;
   }
   return out;
+}
+
+std::string TrajectoryCsv(const MapSource& src, const std::vector<Pose2>& poses) {
+  std::string csv = "time_s,x,y,theta,ref_x,ref_y,ref_theta,error_m\n";
+  for (std::size_t i = 0; i < poses.size() && i < src.reference.size(); ++i) {
+    const Pose2& a = poses[i];
+    const Pose2& b = src.reference[i];
+    csv += FormatFixed(src.times[i], 3) + "," + FormatFixed(a.x, 4) + "," + FormatFixed(a.y, 4) +
+           "," + FormatFixed(a.theta, 5) + "," + FormatFixed(b.x, 4) + "," + FormatFixed(b.y, 4) +
+           "," + FormatFixed(b.theta, 5) + "," + FormatFixed(Distance(a, b), 4) + "\n";
+  }
+  return csv;
 }
 
 }  // namespace dsloc

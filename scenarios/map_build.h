@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/trajectory_error.h"
 #include "core/mapping/map_builder.h"
@@ -33,5 +34,9 @@ struct MapBuildReport {
 // The map frame is the reference frame at the first scan, so that maps and trajectories compare
 // with those of the reference poses directly.
 MapBuildReport BuildMapFromSource(const MapSource& source, const MapBuildOptions& options);
+
+// The built poses against the source's reference poses, one CSV row per scan:
+// time_s,x,y,theta,ref_x,ref_y,ref_theta,error_m (m, rad, fixed decimals).
+std::string TrajectoryCsv(const MapSource& source, const std::vector<Pose2>& poses);
 
 }  // namespace dsloc

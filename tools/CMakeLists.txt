@@ -2,7 +2,6 @@
 # the benchmarks.
 add_executable(dsloc)
 target_sources(dsloc PRIVATE
-  cli_common.cc
   cmd_keys.cc
   cmd_map.cc
   cmd_net.cc

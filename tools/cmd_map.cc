@@ -21,36 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
-void SaveMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
-  const fs::path target = fs::absolute(yaml_path);
-  const fs::path tmp = TempPathBeside(target);
-  std::error_code ec;
-  fs::create_directories(tmp, ec);
-  if (ec) throw InputError(yaml_path + ": cannot write beside it: " + ec.message());
-  const fs::path tmp_yaml = tmp / target.filename();
-  SaveMapServerMap(grid, tmp_yaml.string());
-  const fs::path pgm = fs::path(tmp_yaml).replace_extension(".pgm");
-  fs::rename(pgm, fs::path(target).replace_extension(".pgm"), ec);
-  if (!ec) fs::rename(tmp_yaml, target, ec);
-  fs::remove_all(tmp);
-  if (ec) throw InputError(yaml_path + ": cannot write: " + ec.message());
-}
-
-// time_s, the built pose, the reference pose and the position error, one row per scan.
-void WriteTrajectoryCsv(const std::string& path, const MapSource& src,
-                        const std::vector<Pose2>& poses) {
-  std::string csv = "time_s,x,y,theta,ref_x,ref_y,ref_theta,error_m\n";
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    const Pose2& a = poses[i];
-    const Pose2& b = src.reference[i];
-    csv += Fixed(src.times[i], 3) + "," + Fixed(a.x, 4) + "," + Fixed(a.y, 4) + "," +
-           Fixed(a.theta, 5) + "," + Fixed(b.x, 4) + "," + Fixed(b.y, 4) + "," + Fixed(b.theta, 5) +
-           "," + Fixed(Distance(a, b), 4) + "\n";
-  }
-  WriteFileAtomically(path, csv);
-}
-
 struct BuildOptions {
   std::string input, output, himm = "modified", poses = "registered", matcher = "field";
   std::string trajectory;  // CSV of the built poses against the reference, if given
@@ -75,8 +45,8 @@ int RunBuild(const BuildOptions& o) {
   const MapBuildReport report = BuildMapFromSource(src, mo);
   if (!mo.reference_poses) std::cerr << "\n";
   const MapBuildResult& r = report.map;
-  SaveMapAtomically(r.grid, o.output);
-  if (!o.trajectory.empty()) WriteTrajectoryCsv(o.trajectory, src, r.poses);
+  SaveMapServerMapAtomically(r.grid, o.output);
+  if (!o.trajectory.empty()) WriteFileAtomically(o.trajectory, TrajectoryCsv(src, r.poses));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const TrajectoryError& ate = report.ate;
   const std::optional<MapAgreement>& truth = report.truth;

@@ -1,6 +1,7 @@
 # dsloc_core_io: file formats (strict YAML reading, ROS map_server maps, CARMEN logs, feature maps).
 dsloc_library(dsloc_core_io
   SOURCES
+    atomic_file.cc
     carmen_log.cc
     feature_map_io.cc
     map_server.cc

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
 #include "core/io/pgm_image.h"
 #include "core/io/yaml_map.h"
@@ -123,6 +124,22 @@ void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path) {
       << "occupied_thresh: 0.65\n"
       << "free_thresh: 0.196\n";
   if (!out) throw InputError(yaml_path + ": write failed");
+}
+
+// Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
+void SaveMapServerMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
+  const std::filesystem::path target = std::filesystem::absolute(yaml_path);
+  const std::filesystem::path tmp = TempPathBeside(target);
+  std::error_code ec;
+  std::filesystem::create_directories(tmp, ec);
+  if (ec) throw InputError(yaml_path + ": cannot write beside it: " + ec.message());
+  const std::filesystem::path tmp_yaml = tmp / target.filename();
+  SaveMapServerMap(grid, tmp_yaml.string());
+  const std::filesystem::path pgm = std::filesystem::path(tmp_yaml).replace_extension(".pgm");
+  std::filesystem::rename(pgm, std::filesystem::path(target).replace_extension(".pgm"), ec);
+  if (!ec) std::filesystem::rename(tmp_yaml, target, ec);
+  std::filesystem::remove_all(tmp);
+  if (ec) throw InputError(yaml_path + ": cannot write: " + ec.message());
 }
 
 }  // namespace dsloc

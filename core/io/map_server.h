@@ -20,5 +20,8 @@ OccupancyGrid LoadMapServerMap(const std::string& yaml_path);
 // occupied 0, free 254, unknown 205, occupied_thresh 0.65, free_thresh 0.196, negate 0, trinary.
 // Throws InputError if a file cannot be written.
 void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path);
+// SaveMapServerMap into a temporary folder beside the target, then both files renamed into
+// place: a failure leaves no half-written map. Throws InputError.
+void SaveMapServerMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path);
 
 }  // namespace dsloc

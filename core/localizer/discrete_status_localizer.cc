@@ -50,11 +50,6 @@ FilterParams FilterParamsOf(const LocalizerParams& p) {
   return f;
 }
 
-LostDetectorParams LostDetectorParamsOf(const LocalizerParams& p) {
-  return {p.lost_after_updates, p.lost_after_skipped_scans, p.inconsistent_long_percent,
-          p.lost_long_percent};
-}
-
 const char* ToString(SensorUpdate u) {
   switch (u) {
     case SensorUpdate::kRisfAsf:
@@ -96,7 +91,7 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
       net_(std::move(net), std::move(initial)),
       places_(ResolveLocalizerPlaces(net_.net())),
       filter_(FilterParamsOf(params)),
-      lost_(LostDetectorParamsOf(params)),
+      lost_(params.lost),
       motion_rng_(Rng::Stream(seed, "localizer/motion")),
       resample_rng_(Rng::Stream(seed, "localizer/resample")),
       init_rng_(Rng::Stream(seed, "localizer/init")) {

@@ -84,10 +84,9 @@ class DiscreteStatusLocalizer {
   int scans_since_update_ = 0;
 };
 
-// The filter's and the lost detector's parameters as the localizer configures them (the filter's
-// variance threshold is the status threshold thresholds.variance_m2).
+// The filter's parameters as the localizer configures them (the filter's variance threshold is
+// the status threshold thresholds.variance_m2).
 FilterParams FilterParamsOf(const LocalizerParams& p);
-LostDetectorParams LostDetectorParamsOf(const LocalizerParams& p);
 
 const char* ToString(SensorUpdate u);
 const char* ToString(Behaviour b);

@@ -7,6 +7,7 @@
 #include "core/features/scan_lines.h"
 #include "core/filter/motion_model.h"
 #include "core/filter/particle_filter.h"
+#include "core/localizer/lost_detector.h"
 #include "core/sensor_model/similarity.h"
 #include "core/status/status_measures.h"
 
@@ -27,16 +28,9 @@ struct LocalizerParams {
   // false: always update with RISF and publish the best sample (the paper's "without our scheme"
   // comparison, Fig. 8 dotted line); the net still runs for the record.
   bool status_switching = true;
-  // Beyond the paper: after this many consecutive scans that are local (P5) and unreliable (P8)
-  // with inconsistent long readings (see below), or local, static (P3) and unreliable, or local
-  // with more than lost_long_percent longer beams whatever the reliability, the robot is taken to
-  // be lost (kidnapped, or converged to a look-alike place) and the samples are spread again;
-  // 0 disables it.
-  int lost_after_updates = 15;
-  // Beyond the paper: after this many consecutive scans local (P5), unreliable (P8) and skipping
-  // the update (P11, a "dynamic" scene), the robot is taken to be lost too: a wrong estimate makes
-  // a static scene look dynamic for good, a crowd moves on (Fig. 8's lasts ~15 s). 0 disables it.
-  int lost_after_skipped_scans = 250;
+  // Beyond the paper: when the robot counts as lost (kidnapped, or converged on a look-alike
+  // place) and the samples are spread again (core/localizer/lost_detector.h).
+  LostDetectorParams lost;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status
   // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied
@@ -46,14 +40,6 @@ struct LocalizerParams {
   double update_min_rotation = 0.10;     // rad
   int update_every_scans = 10;
   double resample_ess_fraction = 0.5;
-  // Beyond the paper: unmodelled obstacles only shorten ranges. Beams that read more than the
-  // range-error fraction LONGER than the reference cannot come from people; when this percentage
-  // of them is exceeded while tracking, the estimate is counted as inconsistent (lost detector).
-  double inconsistent_long_percent = 10.0;
-  // Beyond the paper: above this percentage of longer beams the estimate counts as lost while
-  // tracking even when it is reliable (P7): a look-alike place can explain most beams, but people
-  // never lengthen one (the measured shares on fig6 traces: core/LOCALIZER.md).
-  double lost_long_percent = 20.0;
   // Beyond the paper: Augmented MCL (Thrun et al., PR Table 8.3, as AMCL's recovery_alpha_*).
   // Short- and long-term averages of the mean sample score; at each resampling a fraction
   // max(0, 1 - w_fast / w_slow) of the samples is drawn uniformly over free space again, so a

@@ -5,10 +5,22 @@
 namespace dsloc {
 
 struct LostDetectorParams {
-  int lost_after_updates = 15;              // consecutive lost scans; 0 disables
-  int lost_after_skipped_scans = 250;       // consecutive stalled scans (P5, P8, P11); 0 disables
-  double inconsistent_long_percent = 10.0;  // longer beams above this: inconsistent
-  double lost_long_percent = 20.0;          // longer beams above this: lost whatever reliability
+  // After this many consecutive scans that are local (P5) and unreliable (P8) with inconsistent
+  // long readings, or local, static (P3) and unreliable, or local with more than
+  // `lost_long_percent` longer beams whatever the reliability, the robot is lost. 0 disables it.
+  int lost_after_updates = 15;
+  // After this many consecutive scans local (P5), unreliable (P8) and skipping the update (P11, a
+  // "dynamic" scene) the robot is lost too: a wrong estimate makes a static scene look dynamic
+  // for good, a crowd moves on (Fig. 8's lasts ~15 s). 0 disables it.
+  int lost_after_skipped_scans = 250;
+  // Unmodelled obstacles only shorten ranges: beams reading more than the range-error fraction
+  // LONGER than the reference cannot come from people. Above this share the estimate is
+  // inconsistent.
+  double inconsistent_long_percent = 10.0;
+  // Above this share of longer beams the estimate counts as lost even when it is reliable (P7): a
+  // look-alike place can explain most beams, but people never lengthen one (the measured shares
+  // on fig6 traces: core/LOCALIZER.md).
+  double lost_long_percent = 20.0;
 };
 
 // Throws std::invalid_argument naming the first out-of-range field (counts >= 0, percentages

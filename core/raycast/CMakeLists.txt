@@ -1,5 +1,5 @@
 # Reference ranges of a pose in the grid: exact grid walk, marching, range image, strip table.
 dsloc_library(dsloc_raycast
               SOURCES ray_caster.cc ray_cast_exact.cc ray_cast_marching.cc ray_cast_range_image.cc
-                      ray_cast_strip_table.cc
+                      ray_cast_range_image_build.cc ray_cast_strip_table.cc
               PUBLIC dsloc_map)

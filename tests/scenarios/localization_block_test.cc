@@ -27,7 +27,7 @@ TEST(LocalizationBlock, ReadsGivenKeysOverTheDefaults) {
   const LocalizerParams p = Load(testing_files::WriteTemp(
       "loc_ok.yaml", "thresholds: {corruption_percent: 80}\nlost_after_updates: 40\n"));
   EXPECT_DOUBLE_EQ(p.thresholds.corruption_percent, 80.0);
-  EXPECT_EQ(p.lost_after_updates, 40);
+  EXPECT_EQ(p.lost.lost_after_updates, 40);
   EXPECT_DOUBLE_EQ(p.thresholds.reliability_percent,
                    LocalizerParams{}.thresholds.reliability_percent);
 }
@@ -36,8 +36,8 @@ TEST(LocalizationBlock, RayCasterAndLostLongPercent) {
   const LocalizerParams p = Load(testing_files::WriteTemp(
       "loc_caster.yaml", "ray_caster: range_image\nlost_long_percent: 25\n"));
   EXPECT_EQ(p.ray_caster, "range_image");
-  EXPECT_DOUBLE_EQ(p.lost_long_percent, 25.0);
-  EXPECT_DOUBLE_EQ(LocalizerParams{}.lost_long_percent, 20.0);
+  EXPECT_DOUBLE_EQ(p.lost.lost_long_percent, 25.0);
+  EXPECT_DOUBLE_EQ(LocalizerParams{}.lost.lost_long_percent, 20.0);
   const auto error = [](const std::string& name, const std::string& text) {
     return testing_files::InputErrorOf([](const std::string& path) { Load(path); },
                                        testing_files::WriteTemp(name, text));

@@ -239,8 +239,8 @@ struct PhantomObstacle {
 TEST(DiscreteStatusLocalizerLost, ManyLongerBeamsRespreadEvenWhileReliable) {
   const PhantomObstacle s;
   LocalizerParams params = RoomParams();
-  ASSERT_EQ(params.lost_long_percent, 20.0);
-  const int lost_after = params.lost_after_updates;
+  ASSERT_EQ(params.lost.lost_long_percent, 20.0);
+  const int lost_after = params.lost.lost_after_updates;
   DiscreteStatusLocalizer localizer = MakeLocalizer(s.map, params, s.truth);
   const LaserScan scan = ScanFrom(s.world, s.truth);
   std::optional<int> respread_on;  // 1-based scan count
@@ -266,10 +266,10 @@ TEST(DiscreteStatusLocalizerLost, ManyLongerBeamsRespreadEvenWhileReliable) {
 TEST(DiscreteStatusLocalizerLost, LongerBeamsBelowLostLongPercentDoNotRespread) {
   const PhantomObstacle s;
   LocalizerParams params = RoomParams();
-  params.lost_long_percent = 100.0;  // no share of longer beams is "very inconsistent"
+  params.lost.lost_long_percent = 100.0;  // no share of longer beams is "very inconsistent"
   DiscreteStatusLocalizer localizer = MakeLocalizer(s.map, params, s.truth);
   const LaserScan scan = ScanFrom(s.world, s.truth);
-  for (int i = 0; i < 3 * params.lost_after_updates; ++i) {
+  for (int i = 0; i < 3 * params.lost.lost_after_updates; ++i) {
     SCOPED_TRACE("scan " + std::to_string(i));
     const LocalizerStep step = localizer.Update(OdometryOf(s.truth), scan);
     EXPECT_FALSE(step.respread);

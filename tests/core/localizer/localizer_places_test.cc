@@ -60,7 +60,7 @@ TEST(LocalizerPlaces, TheLocalizerRefusesSuchANetAndOutOfRangeParameters) {
   p.resample_ess_fraction = 2.0;
   EXPECT_THROW(make(LoadLocalizationNet(), p), std::invalid_argument);
   p = {};
-  p.lost_long_percent = -5.0;
+  p.lost.lost_long_percent = -5.0;
   EXPECT_THROW(make(LoadLocalizationNet(), p), std::invalid_argument);
   p = {};
   p.counts.local_samples = 0;

@@ -1,16 +1,14 @@
-// Shared pieces of the dsloc command-line program.
-// Source: dsloc CLI conventions.
-#include "tools/cli_common.h"
+// Files written through a temporary beside the target and a rename into place.
+// Source: POSIX rename(2) atomicity within one file system.
+#include "core/io/atomic_file.h"
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
-#include <string>
 
 #include "core/io/input_error.h"
 
-namespace dsloc::cli {
+namespace dsloc {
 
 std::filesystem::path TempPathBeside(const std::filesystem::path& target) {
   std::string name = ".";
@@ -41,4 +39,4 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace dsloc::cli
+}  // namespace dsloc
