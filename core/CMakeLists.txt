@@ -2,7 +2,7 @@
 # clock outside io/). Links, innermost first:
 #   common <- map <- features <- raycast <- sensor_model <- filter
 #   features <- status;  filter, status, petri <- localizer;  sensor_model <- mapping
-#   map <- planning;  features, petri <- io;  petri stands alone
+#   map <- matching <- localizer;  map <- planning;  features, petri <- io;  petri stands alone
 add_subdirectory(common)
 add_subdirectory(map)
 add_subdirectory(features)
@@ -11,6 +11,7 @@ add_subdirectory(sensor_model)
 add_subdirectory(filter)
 add_subdirectory(status)
 add_subdirectory(petri)
+add_subdirectory(matching)
 add_subdirectory(localizer)
 add_subdirectory(mapping)
 add_subdirectory(planning)
@@ -19,7 +20,7 @@ add_subdirectory(io)
 # dsloc_core: every algorithm library of core/ (not io), for consumers that want all of them.
 add_library(dsloc_core INTERFACE)
 target_link_libraries(dsloc_core INTERFACE dsloc_common dsloc_map dsloc_features dsloc_raycast
-                      dsloc_sensor_model dsloc_filter dsloc_status dsloc_petri dsloc_localizer
+                      dsloc_sensor_model dsloc_filter dsloc_status dsloc_petri dsloc_matching dsloc_localizer
                       dsloc_mapping dsloc_planning)
 add_library(dsloc::core ALIAS dsloc_core)
 set_target_properties(dsloc_core PROPERTIES EXPORT_NAME core)

@@ -47,6 +47,8 @@ std::string LoopRecordJson(const LoopRecord& r) {
   line["reliability_percent"] = JsonFixed(s.status.reliability_percent, 2);
   line["corruption_percent"] = JsonFixed(s.status.corruption_percent, 2);
   line["long_percent"] = JsonFixed(s.long_percent, 2);
+  line["rival_ratio"] =
+      s.rival_ratio && std::isfinite(*s.rival_ratio) ? JsonFixed(*s.rival_ratio, 3) : Json(nullptr);
   line["polygonal"] = s.status.polygonal;
   line["update"] = ToString(s.update);
   line["behaviour"] = ToString(s.behaviour);

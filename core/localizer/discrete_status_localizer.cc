@@ -50,34 +50,6 @@ FilterParams FilterParamsOf(const LocalizerParams& p) {
   return f;
 }
 
-const char* ToString(SensorUpdate u) {
-  switch (u) {
-    case SensorUpdate::kRisfAsf:
-      return "risf+asf";
-    case SensorUpdate::kRisf:
-      return "risf";
-    case SensorUpdate::kSkip:
-      return "skip";
-  }
-  return "?";
-}
-const char* ToString(Behaviour b) {
-  return b == Behaviour::kPathTracking ? "path_tracking" : "random_motion";
-}
-const char* ToString(PositionSource s) {
-  switch (s) {
-    case PositionSource::kInitial:
-      return "initial";
-    case PositionSource::kOdometry:
-      return "odometry";
-    case PositionSource::kLocalizer:
-      return "localizer";
-    case PositionSource::kUnknown:
-      return "unknown";
-  }
-  return "?";
-}
-
 DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
                                                  std::optional<FeatureMap> features, PetriNet net,
                                                  Marking initial, const LocalizerParams& params,
@@ -94,7 +66,9 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
       lost_(params.lost),
       motion_rng_(Rng::Stream(seed, "localizer/motion")),
       resample_rng_(Rng::Stream(seed, "localizer/resample")),
-      init_rng_(Rng::Stream(seed, "localizer/init")) {
+      init_rng_(Rng::Stream(seed, "localizer/init")),
+      rival_rng_(Rng::Stream(seed, "localizer/rival")) {
+  ValidateAmbiguityParams(params.ambiguity);
   const MapContext ctx{map_, *caster_, features_ ? &*features_ : nullptr};
   risf_ = MakeSimilarity("risf", ctx, params.similarity);
   if (features_) risf_asf_ = MakeSimilarity("risf+asf", ctx, params.similarity);
@@ -103,6 +77,7 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
                                     params.counts.local_samples, init_rng_),
                        *initial_pose);
     dead_reckoning_ = initial_pose;
+    confirmed_ = true;  // given, not searched for: nothing to confirm
     net_.HandleEvent(net_event::kInitialPose);
   } else {
     filter_.SetSamples(InitUniformFree(map_, params.counts.global_samples, init_rng_));
@@ -142,6 +117,33 @@ void DiscreteStatusLocalizer::Respread(const Observation& obs) {
   filter_.ResetScoreAverages();
   lost_.Reset();
   updated_at_odometry_.reset();
+  confirmed_ = checked_ = false;
+  unique_streak_ = 0, evidence_ = 0.0;
+}
+
+// Beyond the paper: a converged estimate that has not been published yet counts as local only
+// once its own match has beaten the best match elsewhere on the map in `confirmations` checks in
+// a row, by margins summing to `evidence`. Checked on scans with a filter update (the last
+// answer holds in between); when a rival explains the scan better than the estimate, half of the
+// samples move to it, so the filter weighs both places with the scans that follow.
+bool DiscreteStatusLocalizer::UniqueEstimate(const LaserScan& scan, const Pose2& estimate,
+                                             bool updated, LocalizerStep& step) {
+  if (checked_ && !updated) return last_unique_;
+  const AmbiguityParams& a = params_.ambiguity;
+  if (!matcher_) matcher_ = std::make_unique<GlobalScanMatcher>(map_, a.match);
+  const AmbiguityVerdict v = CheckAmbiguity(
+      *matcher_, ScanPointsInBase(scan, params_.laser_in_base, a.match.max_points), estimate, a);
+  step.rival_ratio = v.RivalRatio();
+  if (v.rival && (!v.own || v.rival->score > v.own->score)) {
+    filter_.SetSamples(WithHalfAtRival(filter_.samples(), v.rival->pose, a, rival_rng_));
+    updated_at_odometry_.reset();
+  }
+  checked_ = true;
+  const double margin = v.Margin(a.rival_floor);
+  unique_streak_ = margin > 0.0 ? unique_streak_ + 1 : 0;
+  evidence_ = margin > 0.0 ? evidence_ + margin : 0.0;
+  last_unique_ = unique_streak_ >= a.confirmations && evidence_ >= a.evidence;
+  return last_unique_;
 }
 
 LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const LaserScan& scan) {
@@ -183,6 +185,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
                                          : SensorUpdate::kSkip;
   if (!params_.status_switching) step.update = SensorUpdate::kRisf;
   if (step.update == SensorUpdate::kRisfAsf && !risf_asf_) step.update = SensorUpdate::kRisf;
+  bool updated = false;
   if (step.update != SensorUpdate::kSkip && DueForUpdate(odometry)) {
     const Observation obs = UpdateObservation(full, params_.update_beams);
     const Similarity& sim = step.update == SensorUpdate::kRisfAsf ? *risf_asf_ : *risf_;
@@ -201,6 +204,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     }
     updated_at_odometry_ = odometry;
     scans_since_update_ = 0;
+    updated = true;
   } else {
     ++scans_since_update_;
   }
@@ -221,6 +225,19 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
         EvaluateStatus(SampleVariance(samples),
                        ReliabilityPercent(best_informative, best_ref, th.range_error_fraction),
                        step.status.corruption_percent, step.status.polygonal, th);
+    // A published estimate that jumps (another mode of the samples took the lead) is a new
+    // convergence: it is checked again before it is published.
+    const AmbiguityParams& a = params_.ambiguity;
+    if (confirmed_ && dead_reckoning_ &&
+        (Distance(step.best, *dead_reckoning_) > a.radius ||
+         AngleDistance(step.best.theta, dead_reckoning_->theta) > a.angle)) {
+      confirmed_ = checked_ = false;
+      unique_streak_ = 0, evidence_ = 0.0;
+    }
+    if (a.enabled && params_.status_switching && !confirmed_ && !step.status.global &&
+        !UniqueEstimate(scan, step.best, updated, step)) {
+      step.status.global = true;  // another place explains the scan as well: not yet local
+    }
     FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
     FireSituation(net_event::kReliable, net_event::kNotReliable, step.status.reliable);
     net_.Settle();
@@ -250,9 +267,11 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   switch (step.source) {
     case PositionSource::kLocalizer:
       dead_reckoning_ = step.best;
+      confirmed_ = true;
       break;
     case PositionSource::kUnknown:
       dead_reckoning_.reset();
+      if (confirmed_) confirmed_ = checked_ = false, unique_streak_ = 0, evidence_ = 0.0;
       break;
     default:
       break;  // P14 / P15: keep integrating odometry from the last known position

@@ -33,6 +33,9 @@ struct LocalizerStep {
   int samples = 0;
   bool respread = false;      // the lost detector spread the samples again
   double long_percent = 0.0;  // beams reading > 10 % longer than the best sample predicts
+  // The ambiguity check of a converged, not yet published estimate: the best rival's score over
+  // the estimate's own (NaN: checked, no rival); none when not checked on this scan.
+  std::optional<double> rival_ratio;
 };
 
 class DiscreteStatusLocalizer {
@@ -62,6 +65,8 @@ class DiscreteStatusLocalizer {
   SampleSet Spread(int n, const Observation& obs);
   void Respread(const Observation& obs);
   bool DueForUpdate(const Pose2& odometry) const;
+  bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
+                      LocalizerStep& step);
 
   OccupancyGrid map_;
   std::optional<FeatureMap> features_;
@@ -82,6 +87,15 @@ class DiscreteStatusLocalizer {
   bool spread_pending_ = false;          // a global start whose first update draws from the scan
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
+  // The ambiguity check (built at its first use): whether the position has been published since
+  // the last global start or respread, and the last check's answer.
+  std::unique_ptr<GlobalScanMatcher> matcher_;
+  Rng rival_rng_;
+  bool confirmed_ = false;
+  bool last_unique_ = false;
+  bool checked_ = false;
+  int unique_streak_ = 0;  // consecutive checks in which the estimate beat every rival
+  double evidence_ = 0.0;  // their summed margins
 };
 
 // The filter's parameters as the localizer configures them (the filter's variance threshold is

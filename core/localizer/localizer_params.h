@@ -7,6 +7,7 @@
 #include "core/features/scan_lines.h"
 #include "core/filter/motion_model.h"
 #include "core/filter/particle_filter.h"
+#include "core/localizer/ambiguity_check.h"
 #include "core/localizer/lost_detector.h"
 #include "core/sensor_model/similarity.h"
 #include "core/status/status_measures.h"
@@ -31,6 +32,10 @@ struct LocalizerParams {
   // Beyond the paper: when the robot counts as lost (kidnapped, or converged on a look-alike
   // place) and the samples are spread again (core/localizer/lost_detector.h).
   LostDetectorParams lost;
+  // Beyond the paper: a converged estimate counts as local (t5) only when no other place on the
+  // map explains the scan nearly as well (core/localizer/ambiguity_check.h); checked until the
+  // position has been published, and again after every respread.
+  AmbiguityParams ambiguity;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status
   // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied

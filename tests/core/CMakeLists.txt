@@ -10,6 +10,7 @@ dsloc_add_test(dsloc_core_tests
     filter/sample_init_test.cc
     filter/sample_mode_test.cc
     map/occupancy_grid_test.cc
+    matching/global_scan_matcher_test.cc
     raycast/grid_walk_test.cc
     raycast/ray_cast_exact_test.cc
     raycast/ray_cast_marching_test.cc
@@ -22,6 +23,7 @@ dsloc_add_test(dsloc_core_tests
 # The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
 dsloc_add_test(dsloc_localizer_tests
   SOURCES
+    localizer/ambiguity_check_test.cc
     localizer/central_claim_test.cc
     localizer/discrete_status_localizer_test.cc
     localizer/localizer_keys_test.cc

@@ -71,15 +71,15 @@ TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
-    Golden{"paper/fig6_global_to_local.yaml", 1, "bb544a429cdeecbf"},
-    Golden{"paper/fig6_global_to_local.yaml", 2, "f6f34afd2bfc7e08"},
-    Golden{"paper/fig6_global_to_local.yaml", 3, "e5bcb171ead893d7"},
+    Golden{"paper/fig6_global_to_local.yaml", 1, "5506dc17d051268a"},
+    Golden{"paper/fig6_global_to_local.yaml", 2, "b733c5305dcd1cb4"},
+    Golden{"paper/fig6_global_to_local.yaml", 3, "d75ad51e0e0f0d6c"},
     Golden{"paper/fig8_crowd.yaml", 1, "d66f4df5a8b2ffe4"},
     Golden{"paper/fig8_crowd.yaml", 2, "56a14d44af16ced4"},
     Golden{"paper/fig8_crowd.yaml", 3, "d58e249923d36a2e"},
-    Golden{"paper/kidnapped.yaml", 1, "12cf0505fc49d9de"},
-    Golden{"paper/kidnapped.yaml", 2, "5cef7073ed8ea2d1"},
-    Golden{"paper/kidnapped.yaml", 3, "21183d9d7de1c7a4"},
+    Golden{"paper/kidnapped.yaml", 1, "a8c97b3ba470e630"},
+    Golden{"paper/kidnapped.yaml", 2, "3d60dc597687d185"},
+    Golden{"paper/kidnapped.yaml", 3, "889e992e15c049f2"},
     Golden{"paper/polygonal_office.yaml", 1, "aa049102d5a623e2"},
     Golden{"paper/polygonal_office.yaml", 2, "64d4b982071479a6"},
     Golden{"paper/polygonal_office.yaml", 3, "6a00e480fca6c129"},
@@ -146,9 +146,9 @@ TEST_P(ReplayGolden, TimelineIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Replay, ReplayGolden, ::testing::Values(
-    Golden{"replay/carmen_logs.yaml", 1, "5d42463b9ec085f4"},
-    Golden{"replay/carmen_logs.yaml", 2, "e4e0a38506c7fa55"},
-    Golden{"replay/carmen_logs.yaml", 3, "150c70008b79b464"}));
+    Golden{"replay/carmen_logs.yaml", 1, "74c7f9fdc50f2030"},
+    Golden{"replay/carmen_logs.yaml", 2, "4dc165d684809d46"},
+    Golden{"replay/carmen_logs.yaml", 3, "0a230e061630ffdf"}));
 // clang-format on
 
 }  // namespace
