@@ -11,8 +11,11 @@ target_sources(dsloc_scenarios PRIVATE
   log_replay.cc
   map_build.cc
   map_source.cc
+  published_error.cc
   run_metrics.cc
   run_scenario.cc
+  seed_list.cc
+  seed_runs.cc
   sim_run.cc
   sim_scenario.cc
 )

@@ -172,6 +172,14 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
                              result.goals_reached >= want,
                              std::to_string(result.goals_reached) + " reached"});
   }
+  std::vector<double> kidnap_times;
+  for (const KidnapEvent& k : scenario.kidnaps) kidnap_times.push_back(k.at);
+  const PublishedErrorBounds bounds =
+      scenario.expect.published_error.value_or(PublishedErrorBounds{});
+  result.published = MeasurePublishedError(updates, bounds, kidnap_times);
+  if (scenario.expect.published_error) {
+    result.checks.push_back(CheckPublishedError(result.published, bounds));
+  }
   return result;
 }
 

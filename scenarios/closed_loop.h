@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/localizer/discrete_status_localizer.h"
+#include "scenarios/published_error.h"
 #include "scenarios/run_scenario.h"
 #include "sim/simulation.h"
 
@@ -36,7 +37,7 @@ struct LoopRecord {
 
 struct RunOptions {
   std::optional<std::uint64_t> seed;
-  std::optional<bool> status_switching;  // override the scenario's
+  std::optional<bool> status_switching;              // override the scenario's
   std::function<void(const LoopRecord&)> on_update;  // called after every localizer update
   bool record_samples = false;  // fill LoopRecord's samples, corrupted, path and goal
   // Called after every simulation step with its scan events (after their updates); read only.
@@ -48,9 +49,11 @@ struct RunResult {
   std::vector<ExpectationResult> checks;
   std::uint64_t trace_hash = 0;
   double sim_seconds = 0.0;
-  double max_error = 0.0;  // m, of the published position while it was known
+  double max_error = 0.0;           // m, of the published position while it was known
   std::optional<double> first_p16;  // s
-  int goals_reached = 0;             // arrivals at the behaviour's goals
+  int goals_reached = 0;            // arrivals at the behaviour's goals
+  // Over the P16 scans, against the scenario's published_error bounds (the defaults when off).
+  PublishedErrorFigures published;
 };
 
 RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options = {});

@@ -26,6 +26,31 @@ bool Contains(const std::vector<std::string>& marking, const std::vector<std::st
   });
 }
 
+// `published_error: off`, or a mapping of bounds over the defaults; absent: the defaults.
+std::optional<PublishedErrorBounds> ReadPublishedError(YamlMap& m) {
+  const std::string key = "published_error";
+  PublishedErrorBounds b;
+  if (!m.Has(key)) return b;
+  std::optional<std::string> scalar;
+  try {
+    scalar = m.String(key);
+  } catch (const InputError&) {
+    // Not a scalar: a mapping of bounds (Map names the key when it is anything else).
+  }
+  if (scalar) {
+    if (*scalar == "off") return std::nullopt;
+    m.Fail(key, "off or a mapping {max_below, max_angle_below_deg, grace_after_kidnap}");
+  }
+  YamlMap p = m.Map(key);
+  b.max_below = p.NumberOr("max_below", b.max_below, Range::Positive());
+  b.max_angle_below_deg =
+      p.NumberOr("max_angle_below_deg", b.max_angle_below_deg, Range{0.0, 180.0, true});
+  b.grace_after_kidnap =
+      p.NumberOr("grace_after_kidnap", b.grace_after_kidnap, Range::Between(0.0, 1e6));
+  p.Finish();
+  return b;
+}
+
 }  // namespace
 
 std::string FormatMarking(const std::vector<std::string>& marking) {
@@ -94,6 +119,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     e.measures.push_back(x);
   }
   e.beats_always_update = m.BoolOr("beats_always_update", false);
+  e.published_error = ReadPublishedError(m);
   m.Finish();
   return e;
 }

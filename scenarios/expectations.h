@@ -24,18 +24,29 @@ struct MeasureExpectation {
   double from = 0.0, until = 1e18;
 };
 
+// `published_error: {max_below, max_angle_below_deg, grace_after_kidnap}` (checked beside
+// CheckExpectations, scenarios/published_error.h).
+struct PublishedErrorBounds {
+  double max_below = 0.5;           // m: a published position this far off or more is wrong
+  double max_angle_below_deg = 10;  // deg: a published heading this far off or more is wrong
+  double grace_after_kidnap = 2.0;  // s after each kidnap whose scans are not judged
+};
+
 struct Expectations {
   std::vector<MarkingExpectation> markings;
   std::optional<double> final_error_below;      // m, published position vs truth at the end
   std::optional<double> final_angle_below_deg;  // deg
   std::optional<double> max_error_below;        // m, over [error_from, error_until]
   double error_from = 0.0, error_until = 1e18;
-  std::optional<double> converge_before;  // s, first P16
+  std::optional<double> converge_before;      // s, first P16
   std::optional<int> goals_reached_at_least;  // arrivals at behaviour goals (the run checks it)
   std::vector<MeasureExpectation> measures;
   // The max position error inside the pose_error window is lower than in the same run with
   // status switching disabled (always update with the scan, publish the best sample).
   bool beats_always_update = false;
+  // Empty: not checked. A scenario file turns it on with the defaults unless it says
+  // `published_error: off` (ReadExpectations, LoadRunScenario); Expectations{} leaves it off.
+  std::optional<PublishedErrorBounds> published_error;
 };
 
 // The localizer's record of one update, as the checker needs it.

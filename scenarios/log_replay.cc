@@ -22,12 +22,22 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   ReplayResult out;
   out.scans = src.inputs.size();
   std::vector<Pose2> est, ref, est16, ref16;  // after the first P16; while in P16
+  std::vector<UpdateRecord> records;          // every scan, for the published-error figures
+  records.reserve(src.inputs.size());
   for (std::size_t i = 0; i < src.inputs.size(); ++i) {
     const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
     const double t = src.times[i];
     if (out.timeline.empty() || s.marking != out.timeline.back().marking) {
       out.timeline.push_back({t, i, s.marking, Distance(s.best, src.reference[i])});
     }
+    UpdateRecord u;
+    u.time = t;
+    u.marking = s.marking;
+    if (s.position) {
+      u.position_error = Distance(*s.position, src.reference[i]);
+      u.position_angle_error = AngleDistance(s.position->theta, src.reference[i].theta);
+    }
+    records.push_back(std::move(u));
     const bool in_p16 = s.source == PositionSource::kLocalizer;
     if (in_p16 && !out.first_p16_s) out.first_p16_s = t;
     if (out.first_p16_s) {
@@ -42,6 +52,7 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   }
   out.after_p16 = CompareTrajectories(est, ref);
   out.in_p16 = CompareTrajectories(est16, ref16);
+  out.published = MeasurePublishedError(records, PublishedErrorBounds{});
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "core/common/trajectory_error.h"
 #include "core/localizer/localizer_params.h"
 #include "scenarios/map_source.h"
+#include "scenarios/published_error.h"
 
 namespace dsloc {
 
@@ -29,6 +30,8 @@ struct ReplayResult {
   std::optional<double> first_p16_s;  // the first scan whose position the localizer published
   TrajectoryError after_p16;          // best sample vs reference from the first P16 on
   TrajectoryError in_p16;             // ... on the scans in P16 only
+  // The published pose (P16 scans) against the reference, with the default bounds.
+  PublishedErrorFigures published;
   std::vector<ReplayMarkingChange> timeline;
 };
 

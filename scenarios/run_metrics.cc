@@ -35,6 +35,7 @@ RunMetrics MeasureRun(const RunResult& r) {
   m.max_error_m = r.max_error;
   m.first_p16_s = r.first_p16;
   m.sim_seconds = r.sim_seconds;
+  m.published = r.published;
   return m;
 }
 

@@ -1,11 +1,13 @@
 // The figures of one closed-loop run that `dsloc run` prints and a sweep keeps: final and worst
-// position error, heading error, first P16, status-measure extremes, skipped updates.
+// position error, heading error, first P16, status-measure extremes, skipped updates, and the
+// error of the published pose (P16 scans).
 // Source: dsloc scenario schema (scenarios/README.md); Lee & Chung (2006) Sec. III status measures.
 #pragma once
 
 #include <optional>
 
 #include "scenarios/closed_loop.h"
+#include "scenarios/published_error.h"
 
 namespace dsloc {
 
@@ -20,6 +22,7 @@ struct RunMetrics {
   std::optional<double> min_reliability_percent;  // over the finite measurements
   std::optional<double> skipped_update_percent;   // updates marking P11
   double sim_seconds = 0.0;
+  PublishedErrorFigures published;  // RunResult::published
 };
 
 RunMetrics MeasureRun(const RunResult& r);

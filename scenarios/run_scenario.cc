@@ -135,8 +135,8 @@ RunScenario LoadRunScenario(const std::string& path) {
     KidnapEvent k;
     k.at = e.Number("at", Range::NonNegative());
     if (!(k.at < s.sim.duration)) {
-      e.Fail("at",
-             "a time before the end of the run (duration " + FormatFixed(s.sim.duration, 2) + " s)");
+      e.Fail("at", "a time before the end of the run (duration " + FormatFixed(s.sim.duration, 2) +
+                       " s)");
     }
     if (!s.kidnaps.empty() && !(k.at > s.kidnaps.back().at)) {
       e.Fail("at",
@@ -161,6 +161,8 @@ RunScenario LoadRunScenario(const std::string& path) {
       categories.push_back(ids);
     }
     s.expect = ReadExpectations(m.Map("expect"), places, categories);
+  } else {
+    s.expect.published_error = PublishedErrorBounds{};  // on by default, as under `expect:`
   }
   m.Finish();
   return s;

@@ -8,6 +8,7 @@ target_sources(dsloc PRIVATE
   cmd_render.cc
   cmd_replay.cc
   cmd_run.cc
+  cmd_run_seeds.cc
   cmd_sim.cc
   cmd_sweep.cc
   main.cc

@@ -25,13 +25,21 @@ std::string Join(const std::vector<std::string>& v) {
   return s + "}";
 }
 
+// Mean, RMSE and max are null over no scans.
 Json ErrorJson(const TrajectoryError& e) {
+  const auto value = [&e](double v) { return e.count > 0 ? JsonFixed(v, 4) : Json(nullptr); };
   Json j;
-  j["mean"] = JsonFixed(e.mean, 4);
-  j["rmse"] = JsonFixed(e.rmse, 4);
-  j["max"] = JsonFixed(e.max, 4);
+  j["mean"] = value(e.mean);
+  j["rmse"] = value(e.rmse);
+  j["max"] = value(e.max);
   j["count"] = e.count;
   return j;
+}
+
+std::string ErrorLine(const TrajectoryError& e) {
+  if (e.count == 0) return "none";
+  return "mean " + Fixed(e.mean, 3) + " m, RMSE " + Fixed(e.rmse, 3) + " m, max " +
+         Fixed(e.max, 3) + " m";
 }
 
 int RunReplay(const ReplayCliOptions& o) {
@@ -65,6 +73,7 @@ int RunReplay(const ReplayCliOptions& o) {
     j["first_p16_s"] = r.first_p16_s ? JsonFixed(*r.first_p16_s, 3) : Json(nullptr);
     j["error_after_p16"] = ErrorJson(e);
     j["error_in_p16"] = ErrorJson(e16);
+    AddPublishedErrorJson(r.published, j);
     j["timeline"] = std::move(timeline);
     std::cout << JsonText(j) << "\n";
   } else {
@@ -75,10 +84,9 @@ int RunReplay(const ReplayCliOptions& o) {
     std::cout << "scans        " << r.scans << "\n"
               << "first P16    " << (r.first_p16_s ? Fixed(*r.first_p16_s, 2) + " s" : "never")
               << "\n"
-              << "error after first P16 (" << e.count << " scans): mean " << Fixed(e.mean, 3)
-              << " m, RMSE " << Fixed(e.rmse, 3) << " m, max " << Fixed(e.max, 3) << " m\n"
-              << "error while P16 (" << e16.count << " scans): mean " << Fixed(e16.mean, 3)
-              << " m, RMSE " << Fixed(e16.rmse, 3) << " m, max " << Fixed(e16.max, 3) << " m\n";
+              << "error after first P16 (" << e.count << " scans): " << ErrorLine(e) << "\n"
+              << "error while P16 (" << e16.count << " scans): " << ErrorLine(e16) << "\n"
+              << DescribePublishedError(r.published) << "\n";
   }
   return kExitOk;
 }

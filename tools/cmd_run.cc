@@ -16,6 +16,7 @@
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_run_seeds.h"
 
 namespace dsloc::cli {
 namespace {
@@ -26,6 +27,8 @@ struct RunCliOptions {
   std::string trace;
   bool json = false;
   bool no_status_switching = false;
+  SeedsCliOptions seeds;  // --seeds, --jobs, --min-pass
+  bool seeds_given = false, jobs_given = false, min_pass_given = false;
 };
 
 std::vector<std::string> PaperSuite() {
@@ -73,10 +76,6 @@ Json ChecksJson(const std::vector<ExpectationResult>& checks) {
   return out;
 }
 
-Json OptionalFixed(const std::optional<double>& v, int digits) {
-  return v ? JsonFixed(*v, digits) : Json(nullptr);
-}
-
 Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   const RunScenario s = LoadRunScenario(path);
   RunOptions ro;
@@ -111,6 +110,7 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
               << (m.first_p16_s ? Fixed(*m.first_p16_s) + " s" : "never") << ", max corruption "
               << (m.max_corruption_percent ? Fixed(*m.max_corruption_percent, 1) + " %" : "unknown")
               << "\n";
+    std::cout << "  " << DescribePublishedError(m.published) << "\n";
     std::cout << "  simulated " << Fixed(r.sim_seconds, 1) << " s in " << Fixed(wall, 2) << " s ("
               << Fixed(wall > 0 ? r.sim_seconds / wall : 0.0, 0) << "x real time), trace hash "
               << HexDigest(r.trace_hash) << "\n";
@@ -128,6 +128,7 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   j["max_error_m"] = JsonFixed(m.max_error_m, 4);
   j["first_p16_s"] = OptionalFixed(m.first_p16_s, 2);
   j["max_corruption_percent"] = OptionalFixed(m.max_corruption_percent, 2);
+  AddPublishedErrorJson(m.published, j);
   j["sim_seconds"] = JsonFixed(r.sim_seconds, 2);
   j["wall_seconds"] = JsonFixed(wall, 3);
   j["trace_hash"] = HexDigest(r.trace_hash);
@@ -137,7 +138,20 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
 }
 
 int RunCommand(const RunCliOptions& o) {
+  if (!o.seeds_given && (o.jobs_given || o.min_pass_given)) {
+    throw InputError(std::string(o.jobs_given ? "--jobs" : "--min-pass") + ": goes with --seeds");
+  }
+  if (o.seeds_given && (o.seed || !o.trace.empty())) {
+    throw InputError(std::string(o.seed ? "--seed" : "--trace") +
+                     ": not with --seeds (run one seed with --seed N)");
+  }
   const std::vector<std::string> files = o.scenarios.empty() ? PaperSuite() : o.scenarios;
+  if (o.seeds_given) {
+    SeedsCliOptions so = o.seeds;
+    so.json = o.json;
+    so.no_status_switching = o.no_status_switching;
+    return RunSeedsCommand(files, so);
+  }
   if (!o.trace.empty() && files.size() != 1) {
     throw InputError("--trace: give exactly one scenario");
   }
@@ -171,7 +185,21 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("--json", o->json, "Print the result as JSON");
   sub->add_flag("--no-status-switching", o->no_status_switching,
                 "Always update with RISF and publish the best sample (the paper's comparison)");
-  sub->callback([o, &exit_code] { exit_code = RunCommand(*o); });
+  CLI::Option* seeds = sub->add_option(
+      "--seeds", o->seeds.seeds,
+      "Run every scenario on these seeds (e.g. 1-100 or 1-10,15) in forked workers; prints the "
+      "command reproducing each failing seed and the pass count");
+  CLI::Option* jobs =
+      sub->add_option("--jobs", o->seeds.jobs, "With --seeds: worker processes (default 1)");
+  CLI::Option* min_pass = sub->add_option(
+      "--min-pass", o->seeds.min_pass,
+      "With --seeds: exit 1 when a scenario passes on fewer seeds (default: all of them)");
+  sub->callback([o, seeds, jobs, min_pass, &exit_code] {
+    o->seeds_given = seeds->count() > 0;
+    o->jobs_given = jobs->count() > 0;
+    o->min_pass_given = min_pass->count() > 0;
+    exit_code = RunCommand(*o);
+  });
 }
 
 }  // namespace dsloc::cli

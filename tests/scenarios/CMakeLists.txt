@@ -4,7 +4,10 @@ dsloc_add_test(dsloc_scenarios_tests
     kidnap_event_test.cc
     localization_block_test.cc
     motion_script_test.cc
+    published_error_test.cc
     run_metrics_test.cc
+    seed_list_test.cc
+    seed_runs_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios)

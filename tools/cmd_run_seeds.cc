@@ -1,0 +1,140 @@
+// `dsloc run --seeds`: parses nothing further, runs scenarios/seed_runs and prints.
+// Source: README.md (`dsloc run --seeds`); scenarios/seed_runs.h.
+#include "tools/cmd_run_seeds.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "core/io/input_error.h"
+#include "scenarios/seed_list.h"
+#include "scenarios/seed_runs.h"
+#include "tools/cli_common.h"
+
+namespace dsloc::cli {
+namespace {
+
+std::string Reproduce(const std::string& file, std::uint64_t seed, const SeedsCliOptions& o) {
+  return "dsloc run " + file + " --seed " + std::to_string(seed) +
+         (o.no_status_switching ? " --no-status-switching" : "");
+}
+
+std::string FailedNames(const SeedRun& r) {
+  std::string s;
+  for (const ExpectationResult& c : r.failed) s += (s.empty() ? "" : "; ") + c.name;
+  return s;
+}
+
+std::string TotalsLine(const SeedRunTotals& t) {
+  std::string s = "published (P16) over " + std::to_string(t.seeds) +
+                  " seeds: " + std::to_string(t.wrong_published_scans) + " of " +
+                  std::to_string(t.published_scans) + " scans wrong on " +
+                  std::to_string(t.seeds_with_wrong) + " seeds";
+  if (t.worst_error_m) {
+    s += ", worst " + Fixed(*t.worst_error_m, 3) + " m / " + Fixed(*t.worst_angle_deg, 1) + " deg";
+  }
+  s += ", first correct publication median " +
+       (t.median_first_correct_s ? Fixed(*t.median_first_correct_s) + " s" : "never") +
+       (t.never_correct ? " (never on " + std::to_string(t.never_correct) + " seeds)" : "") +
+       ", P16 left " + std::to_string(t.p16_left_count) + " times";
+  return s;
+}
+
+Json RunJson(const std::string& file, const SeedRun& r, const SeedsCliOptions& o) {
+  Json j;
+  j["seed"] = r.seed;
+  j["pass"] = r.pass;
+  j["reproduce"] = Reproduce(file, r.seed, o);
+  Json failed = Json::array();
+  for (const ExpectationResult& c : r.failed)
+    failed.push_back({{"name", c.name}, {"detail", c.detail}});
+  j["failed_checks"] = std::move(failed);
+  AddPublishedErrorJson(r.published, j);
+  j["first_p16_s"] = OptionalFixed(r.first_p16_s, 2);
+  j["final_error_m"] = OptionalFixed(r.final_error_m, 4);
+  j["trace_hash"] = r.trace_hash;
+  return j;
+}
+
+Json TotalsJson(const SeedRunTotals& t) {
+  Json j;
+  j["published_scans"] = t.published_scans;
+  j["wrong_published_scans"] = t.wrong_published_scans;
+  j["seeds_with_wrong_publication"] = t.seeds_with_wrong;
+  j["worst_published_error_m"] = OptionalFixed(t.worst_error_m, 4);
+  j["worst_published_angle_deg"] = OptionalFixed(t.worst_angle_deg, 2);
+  j["median_first_correct_publication_s"] = OptionalFixed(t.median_first_correct_s, 3);
+  j["seeds_never_correct"] = t.never_correct;
+  j["p16_left_count"] = t.p16_left_count;
+  return j;
+}
+
+}  // namespace
+
+int RunSeedsCommand(const std::vector<std::string>& files, const SeedsCliOptions& o) {
+  const std::vector<std::uint64_t> seeds = ParseSeedList(o.seeds);
+  const int count = static_cast<int>(seeds.size());
+  if (o.jobs < 1 || o.jobs > 256) {
+    throw InputError("--jobs: expected an integer in [1, 256], got " + std::to_string(o.jobs));
+  }
+  const int min_pass = o.min_pass.value_or(count);
+  if (min_pass < 0 || min_pass > count) {
+    throw InputError("--min-pass: expected an integer in [0, " + std::to_string(count) +
+                     "] (the number of seeds), got " + std::to_string(min_pass));
+  }
+  std::vector<RunScenario> scenarios;
+  for (const auto& f : files) scenarios.push_back(LoadRunScenario(f));
+  SeedRunOptions ro;
+  ro.jobs = o.jobs;
+  if (o.no_status_switching) ro.status_switching = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  ro.progress = [t0](int done, int total, const RunScenario& s, const SeedRun& r) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << "[" << done << "/" << total << "] " << s.name << " seed " << r.seed << " "
+              << (r.pass ? "PASS" : "FAIL") << " (" << Fixed(wall, 1) << " s)\n";
+  };
+  const auto results = RunSeeds(scenarios, seeds, ro);
+  bool all = true;
+  Json list = Json::array();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const SeedRunTotals t = TotalOverSeeds(results[i]);
+    const bool pass = t.passed >= min_pass;
+    all = all && pass;
+    if (o.json) {
+      Json j;
+      j["scenario"] = files[i];
+      j["name"] = scenarios[i].name;
+      j["seeds"] = t.seeds;
+      j["passed"] = t.passed;
+      j["min_pass"] = min_pass;
+      j["pass"] = pass;
+      j["published"] = TotalsJson(t);
+      Json runs = Json::array();
+      for (const SeedRun& r : results[i]) runs.push_back(RunJson(files[i], r, o));
+      j["runs"] = std::move(runs);
+      list.push_back(std::move(j));
+      continue;
+    }
+    std::cout << "== " << scenarios[i].name << "  (" << files[i] << ", seeds " << o.seeds << ")\n";
+    for (const SeedRun& r : results[i]) {
+      if (r.pass) continue;
+      std::cout << "  FAIL seed " << r.seed << ": " << Reproduce(files[i], r.seed, o) << "  ["
+                << FailedNames(r) << "]\n";
+    }
+    std::cout << "  " << TotalsLine(t) << "\n";
+    std::cout << "  " << t.passed << "/" << t.seeds << " seeds pass (at least " << min_pass
+              << " required): " << (pass ? "PASS" : "FAIL") << "\n";
+  }
+  if (o.json) {
+    Json j;
+    j["seeds"] = o.seeds;
+    j["seed_count"] = count;
+    j["min_pass"] = min_pass;
+    j["pass"] = all;
+    j["scenarios"] = std::move(list);
+    std::cout << JsonText(j) << "\n";
+  }
+  return all ? kExitOk : kExitFailed;
+}
+
+}  // namespace dsloc::cli
