@@ -30,6 +30,20 @@ foreach(scenario IN LISTS dsloc_example_scenarios)
   set_tests_properties(scenario.examples.${name} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
 
+# The seed rates of the paper suite, each scenario on seeds 1-100 with its bar (`dsloc run
+# --seeds`: every expectation, the published pose error included, must hold on at least `bar`
+# seeds). Minutes each, so labelled `long`: the test presets leave them out; `ctest --preset long`.
+foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygonal_office:98
+                       psr2_delivery:98)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 name)
+  list(GET entry 1 bar)
+  add_test(NAME scenario.seeds.${name}
+           COMMAND dsloc run scenarios/paper/${name}.yaml --seeds 1-100 --jobs 2 --min-pass ${bar}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
+endforeach()
+
 # The sweep library (scenarios/sweep/).
 dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
 

@@ -87,6 +87,43 @@ TEST(CliMap, ReplayRejectsAnUnknownLocalizationKey) {
   EXPECT_NE(r.err.find("bad_localization.yaml"), std::string::npos) << r.err;
 }
 
+// The published-error figures of a replay: over the P16 scans against the reference poses (the
+// same scans as error_in_p16), null where no scan was in P16.
+TEST(CliMap, ReplayReportsThePublishedErrorNullWithoutP16) {
+  const std::string still = Tmp("replay_still.yaml");
+  std::ofstream(still) << "world: " << DSLOC_SOURCE_DIR
+                       << "/sim/worlds/exhibition_hall.yaml\nrobot: " << DSLOC_SOURCE_DIR
+                       << "/robots/jinny.yaml\nstart: [6.5, 4.0, 90]\nduration: 0.5\n";
+  const std::string map = Tmp("replay_still_map.yaml");
+  ASSERT_EQ(RunCli("map build " + still + " --poses reference -o " + map).exit_code, 0);
+  auto r = RunCli("replay " + still + " --map " + map + " --quiet --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"first_p16_s\":null",
+                          "\"error_in_p16\":{\"mean\":null,\"rmse\":null,\"max\":null,\"count\":0}",
+                          "\"published_scans\":0", "\"wrong_published_scans\":0",
+                          "\"worst_published_error_m\":null", "\"worst_published_angle_deg\":null",
+                          "\"first_correct_publication_s\":null", "\"p16_left_count\":0"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  r = RunCli("replay " + still + " --map " + map + " --quiet");
+  EXPECT_NE(r.out.find("error while P16 (0 scans): none"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("published (P16) 0 scans, 0 wrong, first correct never"), std::string::npos)
+      << r.out;
+  // The Fig. 5 run: the published scans are the P16 scans, their worst error error_in_p16's max.
+  const std::string fig5 =
+      std::string(DSLOC_SOURCE_DIR) + "/scenarios/mapping/fig5_map_building.yaml";
+  const std::string ref = Tmp("replay_fig5_ref.yaml");
+  ASSERT_EQ(RunCli("map build " + fig5 + " --poses reference -o " + ref).exit_code, 0);
+  r = RunCli("replay " + fig5 + " --map " + ref + " --quiet --json --localization " +
+             DSLOC_SOURCE_DIR + "/scenarios/replay/carmen_logs.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string in16 = r.out.substr(r.out.find("\"error_in_p16\""));
+  EXPECT_GT(JsonNumber(r.out, "published_scans"), 0);
+  EXPECT_EQ(JsonNumber(r.out, "published_scans"), JsonNumber(in16, "count"));
+  EXPECT_EQ(JsonNumber(r.out, "worst_published_error_m"), JsonNumber(in16, "max"));
+  EXPECT_LE(JsonNumber(r.out, "wrong_published_scans"), JsonNumber(r.out, "published_scans"));
+}
+
 // One test (CTest runs every case in its own process: the builds would repeat per case).
 TEST(CliMap, Fig5FourMaps) {
   const Built odo = Build("--no-registration --himm modified", "fig5_odometry.yaml");
