@@ -30,6 +30,7 @@ behaviour:
   speed: 0.5
   explore_speed: 0.4
 expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
   markings:
     - {places: [P2, P3, P6, P8, P10, P13, P17]}
     - {places: [P2, P3, P6, P7, P10, P13, P17]}

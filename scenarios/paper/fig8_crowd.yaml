@@ -24,6 +24,7 @@ pedestrians:
     - {start: [1.5, 31.0], radius: 0.3, speed: 1.0,
        gather: {target: robot, ring_radius: 1.0, slot_deg: 170, from: 22, until: 38, leave_to: [2.0, 1.5]}}
 expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
   markings:
     - {places: [P2, P3, P5, P7, P10, P12, P16]}
     - {places: [P2, P4, P5, P8, P11, P12, P15]}

@@ -28,6 +28,7 @@ behaviour:
 events:
   - {at: 20, kidnap: [7.0, 28.5, 180]}
 expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
   markings:
     - {places: [P5, P7, P12, P16], window: [0, 20]}
     - {places: [P6, P13, P17], window: [20, 30]}

@@ -16,6 +16,7 @@ behaviour:
   goals: [[9.0, 2.5], [2.5, 2.5]]
   speed: 0.5
 expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
   markings:
     - {places: [P1, P3, P9]}
     - {places: [P1, P5, P7, P9, P12, P16]}

@@ -16,6 +16,7 @@ pedestrians:
     - {start: [1.0, 6.4], route: [[22.0, 6.4], [1.0, 6.4]], speed: 1.2}
     - {start: [12.0, 6.0], route: [[12.0, 9.0], [12.0, 6.0], [20.0, 6.0]], speed: 0.9}
 expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
   markings:
     - {places: [P5, P7, P12, P16], stay: true}
   pose_error: {final_below: 0.2, max_below: 0.5, window: [1, 60]}
