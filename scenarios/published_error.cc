@@ -87,7 +87,8 @@ std::string DescribePublishedError(const PublishedErrorFigures& f) {
   s += ", first correct " + (f.first_correct_s ? FormatFixed(*f.first_correct_s) + " s" : "never") +
        ", P16 left " + std::to_string(f.p16_left_count) + " times";
   if (f.grace_scans) {
-    s += ", " + std::to_string(f.grace_scans) + " scans after a kidnap not judged";
+    s += ", " + std::to_string(f.grace_scans) + (f.grace_scans == 1 ? " scan" : " scans") +
+         " after a kidnap not judged";
   }
   return s;
 }

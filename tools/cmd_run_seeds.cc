@@ -34,7 +34,9 @@ std::string TotalsLine(const SeedRunTotals& t) {
   }
   s += ", first correct publication median " +
        (t.median_first_correct_s ? Fixed(*t.median_first_correct_s) + " s" : "never") +
-       (t.never_correct ? " (never on " + std::to_string(t.never_correct) + " seeds)" : "") +
+       (t.never_correct ? " (never on " + std::to_string(t.never_correct) +
+                              (t.never_correct == 1 ? " seed)" : " seeds)")
+                        : "") +
        ", P16 left " + std::to_string(t.p16_left_count) + " times";
   return s;
 }

@@ -91,13 +91,8 @@ TEST(PublishedError, NoPublishedScanGivesNoValues) {
                    .first_correct_s.has_value());
 }
 
-// PSR2 in the office, known start, 3 s; `tail` is appended as given.
 std::string Scenario(const std::string& name, const std::string& tail) {
-  return testing_files::WriteTemp(name, std::string("world: ") + DSLOC_SOURCE_DIR +
-                                            "/sim/worlds/office.yaml\nrobot: " + DSLOC_SOURCE_DIR +
-                                            "/robots/psr2.yaml\nstart: [3.0, 2.5, 0]\nduration: 3\n"
-                                            "localization: {initial_pose: known}\n" +
-                                            tail);
+  return testing_files::OfficeScenario(name, 3, tail);
 }
 
 std::string LoadError(const std::string& path) {

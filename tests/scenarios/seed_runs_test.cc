@@ -14,14 +14,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// PSR2 in the office, known start, 2 s; `tail` is appended as given.
 RunScenario Scenario(const std::string& name, const std::string& tail) {
-  return LoadRunScenario(
-      testing_files::WriteTemp(name, std::string("world: ") + DSLOC_SOURCE_DIR +
-                                         "/sim/worlds/office.yaml\nrobot: " + DSLOC_SOURCE_DIR +
-                                         "/robots/psr2.yaml\nstart: [3.0, 2.5, 0]\nduration: 2\n"
-                                         "localization: {initial_pose: known}\n" +
-                                         tail));
+  return LoadRunScenario(testing_files::OfficeScenario(name, 2, tail));
 }
 
 TEST(SeedRuns, ForkedWorkersGiveTheInProcessResultsInSeedOrder) {

@@ -4,10 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/input_files.h"
 
 namespace dsloc {
 namespace {
@@ -16,15 +16,8 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using testing_cli::RunCli;
 
-// PSR2 in the office, known start, 2 s.
 std::string Scenario(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << "world: " << DSLOC_SOURCE_DIR
-                      << "/sim/worlds/office.yaml\nrobot: " << DSLOC_SOURCE_DIR
-                      << "/robots/psr2.yaml\nstart: [3.0, 2.5, 0]\n"
-                      << "duration: 2\nlocalization: {initial_pose: known}\n"
-                      << body;
-  return path;
+  return testing_files::OfficeScenario(name, 2, body);
 }
 
 TEST(CliRunSeeds, PassCountFailingSeedsAndMinPass) {
