@@ -4,7 +4,10 @@ dsloc_add_test(dsloc_scenarios_tests
     kidnap_event_test.cc
     localization_block_test.cc
     motion_script_test.cc
+    published_error_test.cc
     run_metrics_test.cc
+    seed_list_test.cc
+    seed_runs_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios)
@@ -25,6 +28,20 @@ foreach(scenario IN LISTS dsloc_example_scenarios)
   add_test(NAME scenario.examples.${name} COMMAND dsloc sim ${scenario}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.examples.${name} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
+
+# The seed rates of the paper suite, each scenario on seeds 1-100 with its bar (`dsloc run
+# --seeds`: every expectation, the published pose error included, must hold on at least `bar`
+# seeds). Minutes each, so labelled `long`: the test presets leave them out; `ctest --preset long`.
+foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygonal_office:98
+                       psr2_delivery:98)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 name)
+  list(GET entry 1 bar)
+  add_test(NAME scenario.seeds.${name}
+           COMMAND dsloc run scenarios/paper/${name}.yaml --seeds 1-100 --jobs 2 --min-pass ${bar}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
 endforeach()
 
 # The sweep library (scenarios/sweep/).
