@@ -9,9 +9,10 @@
 
 namespace dsloc {
 
-// RunClosedLoop(scenario, options), and when the scenario expects beats_always_update a second
-// run with the same seed and status switching off (no callbacks) whose max position error over
-// the pose_error window must be larger; that check is appended to the result's checks.
+// RunClosedLoop(scenario, options), and when the scenario expects beats_always_update (or
+// not_worse_than_always_update) a second run with the same seed and status switching off (no
+// callbacks) whose max position error over the pose_error window must be larger (or not
+// smaller); that check is appended to the result's checks.
 RunResult RunAndCheck(const RunScenario& scenario, const RunOptions& options = {});
 
 // Every check passed (true for none).

@@ -62,6 +62,14 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     entry.Finish();
     e.markings.push_back(x);
   }
+  if (m.Has("never")) {
+    e.never = m.Strings("never", 1);
+    for (const std::string& p : e.never) {
+      if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
+        m.Fail("never", "places of the localization net (P1..P17); '" + p + "' is not one");
+      }
+    }
+  }
   if (m.Has("pose_error")) {
     YamlMap p = m.Map("pose_error");
     if (p.Has("final_below")) e.final_error_below = p.Number("final_below", Range::Positive());
@@ -94,6 +102,14 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     e.measures.push_back(x);
   }
   e.beats_always_update = m.BoolOr("beats_always_update", false);
+  if (m.Has("not_worse_than_always_update")) {
+    if (e.beats_always_update) {
+      m.Fail("not_worse_than_always_update", "either it or beats_always_update, not both");
+    }
+    YamlMap n = m.Map("not_worse_than_always_update");
+    e.not_worse_tie_m = n.NumberOr("tie_within", 0.0, Range::NonNegative());
+    n.Finish();
+  }
   m.Finish();
   return e;
 }
@@ -160,6 +176,23 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
       at = found + 1;
     }
     if (r.pass) r.detail = std::to_string(e.markings.size()) + " markings in order";
+    out.push_back(r);
+  }
+  if (!e.never.empty()) {
+    ExpectationResult r{"never " + FormatMarking(e.never), true, ""};
+    int hits = 0;
+    for (const UpdateRecord& u : records) {
+      for (const std::string& p : e.never) {
+        if (std::find(u.marking.begin(), u.marking.end(), p) == u.marking.end()) continue;
+        if (hits++ == 0) {
+          r.detail = p + " at " + FormatFixed(u.time) + " s in " + FormatMarking(u.marking);
+        }
+        break;
+      }
+    }
+    r.pass = hits == 0;
+    r.detail = r.pass ? "none in " + std::to_string(records.size()) + " updates"
+                      : r.detail + ", " + std::to_string(hits) + " updates in all";
     out.push_back(r);
   }
   const UpdateRecord* last = records.empty() ? nullptr : &records.back();

@@ -26,16 +26,20 @@ struct MeasureExpectation {
 
 struct Expectations {
   std::vector<MarkingExpectation> markings;
+  std::vector<std::string> never;  // places no update of the run may mark (e.g. P17: unknown)
   std::optional<double> final_error_below;      // m, published position vs truth at the end
   std::optional<double> final_angle_below_deg;  // deg
   std::optional<double> max_error_below;        // m, over [error_from, error_until]
   double error_from = 0.0, error_until = 1e18;
-  std::optional<double> converge_before;  // s, first P16
+  std::optional<double> converge_before;      // s, first P16
   std::optional<int> goals_reached_at_least;  // arrivals at behaviour goals (the run checks it)
   std::vector<MeasureExpectation> measures;
   // The max position error inside the pose_error window is lower than in the same run with
   // status switching disabled (always update with the scan, publish the best sample).
   bool beats_always_update = false;
+  // The same comparison, where a tie passes: the max error is at most the always-update run's
+  // plus this tie margin (m; 0: an exact tie only). Absent: not checked.
+  std::optional<double> not_worse_tie_m;
 };
 
 // The localizer's record of one update, as the checker needs it.
@@ -69,7 +73,7 @@ std::string FormatMarking(const std::vector<std::string>& marking);
 // The largest position error inside [from, until] (0 when the position is never known there).
 double MaxPositionError(const std::vector<UpdateRecord>& records, double from, double until);
 
-// Checks everything but `beats_always_update` (the caller runs the comparison).
+// Checks everything but the always-update comparisons (the caller runs the second run).
 std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
                                                  const std::vector<UpdateRecord>& records);
 

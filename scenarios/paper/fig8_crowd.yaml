@@ -34,4 +34,8 @@ expect:
     # that the 5 cm map draws a little differently from the world: ~4-9 % of the beams).
     - {measure: corruption_percent, max_below: 12, window: [50, 60]}
   pose_error: {window: [24, 45]}    # while the crowd is there: the window of the comparison below
-  beats_always_update: true
+  # The robot stands, so dead reckoning is exact and skipping the crowded scans can only keep the
+  # estimate where it was; always updating with RISF rarely hurts here either. What this asserts
+  # is that switching is not worse (a tie within 1 mm counts, and says "a tie, no gain"), not
+  # that it is better: fig8_crowd_tracking.yaml compares the two on a moving robot.
+  not_worse_than_always_update: {tie_within: 0.001}

@@ -1,5 +1,10 @@
 # PSR2 (holonomic) delivers between offices from a known initial pose (P14) while people walk in
-# the corridor. It must stay localised (P16) and on planned paths (P12) with bounded error.
+# the corridor. When they crowd the laser (corruption ratio > 50 %) the scene is dynamic: the
+# design of the paper's Fig. 8 skips the update and publishes dead reckoning (P4/P11/P15), then
+# returns to the localizer's pose (P16). So the robot may leave P16 for P15; what the design
+# promises is that its position is never unknown (never P17), the search never goes global (never
+# P6) and it never falls back to random motion (never P13): it stays on planned paths (P12),
+# publishing P16 or P15, with the same bounded error.
 world: ../../sim/worlds/office.yaml
 robot: ../../robots/psr2.yaml
 start: [3.0, 6.0, 0]
@@ -17,6 +22,7 @@ pedestrians:
     - {start: [12.0, 6.0], route: [[12.0, 9.0], [12.0, 6.0], [20.0, 6.0]], speed: 0.9}
 expect:
   markings:
-    - {places: [P5, P7, P12, P16], stay: true}
+    - {places: [P5, P7, P12, P16]}
+  never: [P6, P13, P17]
   pose_error: {final_below: 0.2, max_below: 0.5, window: [1, 60]}
   goals_reached_at_least: 2

@@ -1,5 +1,6 @@
 dsloc_add_test(dsloc_scenarios_tests
   SOURCES
+    checked_run_test.cc
     expectations_test.cc
     kidnap_event_test.cc
     localization_block_test.cc

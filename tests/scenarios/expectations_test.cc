@@ -105,5 +105,40 @@ TEST(Expectations, TimeWindowsPoseErrorMeasuresAndConvergence) {
   EXPECT_DOUBLE_EQ(MaxPositionError(run, 1.5, 9), 0.2);
 }
 
+TEST(Expectations, NeverNamesTheFirstUpdateThatMarksAForbiddenPlace) {
+  EXPECT_THAT(ErrorOf("never: [P17, P18]"),
+              HasSubstr("expect.never: expected places of the localization net"));
+  EXPECT_THAT(ErrorOf("never: []"), HasSubstr("expect.never"));
+  const Expectations e = Read("never: [P6, P17]");
+  ASSERT_EQ(e.never, (std::vector<std::string>{"P6", "P17"}));
+  const std::vector<UpdateRecord> kept = {At(0, {"P5", "P16"}, 0.1), At(1, {"P5", "P15"}, 0.2),
+                                          At(2, {"P5", "P16"}, 0.1)};
+  auto r = CheckExpectations(e, kept);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].name, "never [P6,P17]");
+  EXPECT_TRUE(r[0].pass) << r[0].detail;
+  EXPECT_EQ(r[0].detail, "none in 3 updates");
+  std::vector<UpdateRecord> lost = kept;
+  lost.push_back(At(3, {"P6", "P17"}));
+  lost.push_back(At(4, {"P5", "P17"}));
+  r = CheckExpectations(e, lost);
+  EXPECT_FALSE(r[0].pass);
+  EXPECT_EQ(r[0].detail, "P6 at 3.00 s in [P6,P17], 2 updates in all");
+  EXPECT_TRUE(Read("markings: [{places: [P16]}]").never.empty());
+}
+
+TEST(Expectations, NotWorseThanAlwaysUpdateTakesATieMarginAndExcludesBeats) {
+  EXPECT_FALSE(Read("beats_always_update: true").not_worse_tie_m.has_value());
+  EXPECT_EQ(Read("not_worse_than_always_update: {}").not_worse_tie_m, 0.0);
+  EXPECT_EQ(Read("not_worse_than_always_update: {tie_within: 0.001}").not_worse_tie_m, 0.001);
+  EXPECT_THAT(ErrorOf("not_worse_than_always_update: {tie_within: -1}"),
+              HasSubstr("expect.not_worse_than_always_update.tie_within: expected"));
+  EXPECT_THAT(ErrorOf("not_worse_than_always_update: {tie: 0.001}"), HasSubstr("unknown key"));
+  EXPECT_THAT(ErrorOf("not_worse_than_always_update: true"),
+              HasSubstr("expect.not_worse_than_always_update"));
+  EXPECT_THAT(ErrorOf("beats_always_update: true\nnot_worse_than_always_update: {}"),
+              HasSubstr("either it or beats_always_update, not both"));
+}
+
 }  // namespace
 }  // namespace dsloc
