@@ -27,7 +27,10 @@ expect:
   markings:
     - {places: [P2, P3, P5, P7, P10, P12, P16]}
     - {places: [P2, P4, P5, P8, P11, P12, P15]}
-    - {places: [P2, P3, P5, P7, P10, P12, P16], stay: true}
+    # Back to the localizer once the crowd leaves (38 s), for good. While it stands round the
+    # robot near the threshold the net may return to P16 for a scan or two (Fig. 8(b): 49.8 % is
+    # still static); those returns are not this one, hence the window.
+    - {places: [P2, P3, P5, P7, P10, P12, P16], window: [38, 60], stay: true}
   measures:
     - {measure: corruption_percent, max_above: 50, window: [22, 38]}
     # After the crowd left: back to the static level of this hall (pillar and table silhouettes
