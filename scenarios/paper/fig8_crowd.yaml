@@ -28,11 +28,18 @@ expect:
   markings:
     - {places: [P2, P3, P5, P7, P10, P12, P16]}
     - {places: [P2, P4, P5, P8, P11, P12, P15]}
-    - {places: [P2, P3, P5, P7, P10, P12, P16], stay: true}
+    # Back to the localizer once the crowd leaves (38 s), for good. While it stands round the
+    # robot near the threshold the net may return to P16 for a scan or two (Fig. 8(b): 49.8 % is
+    # still static); those returns are not this one, hence the window.
+    - {places: [P2, P3, P5, P7, P10, P12, P16], window: [38, 60], stay: true}
   measures:
     - {measure: corruption_percent, max_above: 50, window: [22, 38]}
     # After the crowd left: back to the static level of this hall (pillar and table silhouettes
     # that the 5 cm map draws a little differently from the world: ~4-9 % of the beams).
     - {measure: corruption_percent, max_below: 12, window: [50, 60]}
   pose_error: {window: [24, 45]}    # while the crowd is there: the window of the comparison below
-  beats_always_update: true
+  # The robot stands, so dead reckoning is exact and skipping the crowded scans can only keep the
+  # estimate where it was; always updating with RISF rarely hurts here either. What this asserts
+  # is that switching is not worse (a tie within 1 mm counts, and says "a tie, no gain"), not
+  # that it is better: fig8_crowd_tracking.yaml compares the two on a moving robot.
+  not_worse_than_always_update: {tie_within: 0.001}
