@@ -41,5 +41,5 @@ expect:
   # The robot stands, so dead reckoning is exact and skipping the crowded scans can only keep the
   # estimate where it was; always updating with RISF rarely hurts here either. What this asserts
   # is that switching is not worse (a tie within 1 mm counts, and says "a tie, no gain"), not
-  # that it is better: fig8_crowd_tracking.yaml compares the two on a moving robot.
+  # that it is better: scenarios/claims/fig8_crowd_tracking.yaml compares the two on a moving robot.
   not_worse_than_always_update: {tie_within: 0.001}

@@ -23,11 +23,15 @@ foreach(scenario IN LISTS dsloc_paper_scenarios)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.paper.${name} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
-# A known failure, pinned: on a moving robot status switching does not beat always-update
-# (scenarios/README.md has the rates). The test passes while the run completes and that check
-# fails; the day the claim holds on the default seed it turns red: then drop this.
-set_tests_properties(scenario.paper.fig8_crowd_tracking PROPERTIES PASS_REGULAR_EXPRESSION
-                     "FAIL max error below the always-update run")
+# A claim the bench does not reproduce, pinned as a known failure: on a moving robot status
+# switching does not beat always-update (scenarios/README.md has the rates). The test passes while
+# the run completes and that check fails; the day the claim holds on the default seed it turns
+# red: then move the scenario to scenarios/paper/.
+add_test(NAME scenario.claims.fig8_crowd_tracking
+         COMMAND dsloc run scenarios/claims/fig8_crowd_tracking.yaml
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scenario.claims.fig8_crowd_tracking PROPERTIES LABELS scenario TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "FAIL max error below the always-update run")
 file(GLOB dsloc_example_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/examples/*.yaml)
 foreach(scenario IN LISTS dsloc_example_scenarios)
   get_filename_component(name ${scenario} NAME_WE)
