@@ -59,6 +59,7 @@ dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
 
 add_subdirectory(render)
 
-# Multi-seed rates of the paper scenarios: minutes, so labelled `long`.
+# Multi-seed rates of the paper scenarios on 10-20 seeds each (a few minutes in all): labelled
+# `rates`, part of the default test run.
 dsloc_add_test(dsloc_paper_rates_tests SOURCES paper_rates_test.cc LIBS dsloc_scenarios
-               LABELS long)
+               LABELS rates)

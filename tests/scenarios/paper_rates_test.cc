@@ -1,4 +1,4 @@
-// Multi-seed rates of the paper scenarios (CTest label `long`). The printed rates are the
+// Multi-seed rates of the paper scenarios (CTest label `rates`). The printed rates are the
 // measured figures; the assertions are regression floors set from measurements with margin.
 #include <gtest/gtest.h>
 
@@ -20,10 +20,9 @@ bool AllPass(const RunResult& r) {
   return true;
 }
 
-// Required bar: 95 of 100 seeds. Measured at f3192d5 (estimate fix, lost_long_percent 20): seeds
-// 1..20 18/20, 1..100 95/100, 101..200 96/100 (before the fix 20, 90 and 95; before the spread and
-// the stalled-skip rule 68 of 1..100). The floor is the 1..20 measurement less a margin; it only
-// guards against regressions, not the bar (`dsloc run ... --seed N` measures that).
+// Required bar: 98 of 100 seeds, every expectation including no wrong published pose (`dsloc run
+// --seeds 1-100`, the `long` test, measures that; core/LOCALIZER.md has the figures). Since the
+// ambiguity check seeds 1..20 all pass; the floor is that less a margin, a regression guard.
 TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
   const RunScenario s = Paper("fig6_global_to_local");
   int pass = 0;
@@ -33,14 +32,13 @@ TEST(PaperRates, Fig6GlobalToLocalOverSeeds) {
     pass += AllPass(RunClosedLoop(s, o)) ? 1 : 0;
   }
   std::printf("fig6_global_to_local: %d/20 seeds pass\n", pass);
-  EXPECT_GE(pass, 17);
+  EXPECT_GE(pass, 19);
 }
 
 // Kidnapping: tracking, carried elsewhere at 20 s, lost, respread, localised again
-// with a final error below 0.10 m / 3 deg. Measured at f3192d5: seeds 1..20 17/20, 1..100
-// 82/100, 101..200 89/100 (before the estimate fix 19, 92; failures: a look-alike place 5-19 m
-// off, or the search not over by the end of the run, 70 s after the kidnap). The floor is the
-// 1..20 measurement less a margin, a regression guard.
+// with a final error below 0.10 m / 3 deg and no wrong published pose. Since the ambiguity check
+// seeds 1..20 all pass (before it 10/20 with the published-error check: re-convergence on a
+// look-alike place); the floor is that less a margin, a regression guard.
 TEST(PaperRates, KidnappedOverSeeds) {
   const RunScenario s = Paper("kidnapped");
   int pass = 0, left_p16 = 0;
@@ -58,7 +56,7 @@ TEST(PaperRates, KidnappedOverSeeds) {
   }
   std::printf("kidnapped: %d/20 seeds pass, %d/20 leave P16 for P17\n", pass, left_p16);
   EXPECT_EQ(left_p16, 20);
-  EXPECT_GE(pass, 15);
+  EXPECT_GE(pass, 19);
 }
 
 // The marking sequence of Fig. 8 holds on every seed; the comparison with always-updating is
