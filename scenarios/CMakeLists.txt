@@ -8,6 +8,7 @@ target_sources(dsloc_scenarios PRIVATE
   checked_run.cc
   closed_loop.cc
   expectations.cc
+  expectations_reader.cc
   log_replay.cc
   map_build.cc
   map_source.cc
