@@ -9,6 +9,7 @@ target_sources(dsloc_scenarios PRIVATE
   closed_loop.cc
   expectations.cc
   expectations_reader.cc
+  junit_report.cc
   log_replay.cc
   map_build.cc
   map_source.cc
@@ -21,7 +22,7 @@ target_sources(dsloc_scenarios PRIVATE
   sim_scenario.cc
 )
 target_include_directories(dsloc_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim dsloc_core PRIVATE dsloc_warnings)
+target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim dsloc_core PRIVATE pugixml::pugixml dsloc_warnings)
 add_library(dsloc::scenarios ALIAS dsloc_scenarios)
 add_subdirectory(render)
 add_subdirectory(sweep)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -38,6 +39,10 @@ Json ToWire(const SeedRun& r) {
   Json failed = Json::array();
   for (const ExpectationResult& c : r.failed) failed.push_back({c.name, c.detail});
   j["failed"] = std::move(failed);
+  Json checks = Json::array();
+  for (const ExpectationResult& c : r.checks) checks.push_back({c.name, c.pass, c.detail});
+  j["checks"] = std::move(checks);
+  j["wall_seconds"] = r.wall_seconds;
   const PublishedErrorFigures& p = r.published;
   j["published"] = {p.published_scans,      p.grace_scans,          p.wrong_published_scans,
                     Opt(p.worst_error_m),   Opt(p.worst_angle_deg), Opt(p.worst_error_at_s),
@@ -55,6 +60,10 @@ SeedRun FromWire(const Json& j) {
   for (const Json& c : j["failed"]) {
     r.failed.push_back({c[0].get<std::string>(), false, c[1].get<std::string>()});
   }
+  for (const Json& c : j["checks"]) {
+    r.checks.push_back({c[0].get<std::string>(), c[1].get<bool>(), c[2].get<std::string>()});
+  }
+  r.wall_seconds = j["wall_seconds"].get<double>();
   const Json& p = j["published"];
   r.published = {p[0].get<int>(), p[1].get<int>(), p[2].get<int>(), OptFrom(p[3]),
                  OptFrom(p[4]),   OptFrom(p[5]),   OptFrom(p[6]),   p[7].get<int>()};
@@ -69,11 +78,15 @@ SeedRun RunOneSeed(const RunScenario& scenario, std::uint64_t seed,
   RunOptions o;
   o.seed = seed;
   o.status_switching = status_switching;
+  const auto t0 = std::chrono::steady_clock::now();
   const RunResult run = RunAndCheck(scenario, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const RunMetrics m = MeasureRun(run);
   SeedRun r;
   r.seed = seed;
   r.pass = AllPassed(run.checks);
+  r.checks = run.checks;
+  r.wall_seconds = wall;
   for (const ExpectationResult& c : run.checks) {
     if (!c.pass) r.failed.push_back(c);
   }
@@ -81,6 +94,14 @@ SeedRun RunOneSeed(const RunScenario& scenario, std::uint64_t seed,
   r.first_p16_s = m.first_p16_s;
   r.final_error_m = m.final_error_m;
   r.trace_hash = HexDigest(run.trace_hash);
+  return r;
+}
+
+SeedRun ErrorRun(std::uint64_t seed, const std::string& error) {
+  SeedRun r;
+  r.seed = seed;
+  r.pass = false;
+  r.error = error;
   return r;
 }
 
@@ -186,21 +207,29 @@ std::vector<std::vector<SeedRun>> RunSeeds(const std::vector<RunScenario>& scena
       const std::uint64_t seed = seeds[finished.task % seeds.size()];
       const std::string who = s.sim.file + " seed " + std::to_string(seed) + ": ";
       const Json j = Json::parse(finished.text, nullptr, /*allow_exceptions=*/false);
+      SeedRun& r = out[finished.task / seeds.size()][finished.task % seeds.size()];
       if (!j.is_object() || (!j.contains("run") && !j.contains("error"))) {
-        kill_all();
         const std::string how = WIFSIGNALED(status)
                                     ? "killed by signal " + std::to_string(WTERMSIG(status))
                                     : "exit " + std::to_string(WEXITSTATUS(status));
-        throw std::runtime_error(who + "the worker died without a result (" + how + ")");
-      }
-      if (j.contains("error")) {
-        kill_all();
+        const std::string what = who + "the worker died without a result (" + how + ")";
+        if (!options.keep_errors) {
+          kill_all();
+          throw std::runtime_error(what);
+        }
+        r = ErrorRun(seed, what);
+      } else if (j.contains("error")) {
         const std::string what = j["error"].get<std::string>();
-        if (j["input"].get<bool>()) throw InputError(what);
-        throw std::runtime_error(who + what);
+        const bool input = j["input"].get<bool>();
+        if (!options.keep_errors) {
+          kill_all();
+          if (input) throw InputError(what);
+          throw std::runtime_error(who + what);
+        }
+        r = ErrorRun(seed, input ? what : who + what);
+      } else {
+        r = FromWire(j["run"]);
       }
-      SeedRun& r = out[finished.task / seeds.size()][finished.task % seeds.size()];
-      r = FromWire(j["run"]);
       ++done;
       if (options.progress) options.progress(done, static_cast<int>(total), s, r);
     }

@@ -20,6 +20,11 @@ struct SeedRun {
   std::uint64_t seed = 0;
   bool pass = true;
   std::vector<ExpectationResult> failed;  // the checks that failed, in the run's order
+  std::vector<ExpectationResult> checks;  // every check, in the run's order
+  double wall_seconds = 0.0;              // the child's run time
+  // With SeedRunOptions::keep_errors: why the run could not be done (an input error or a crashed
+  // worker); pass is false and the figures are empty.
+  std::optional<std::string> error;
   PublishedErrorFigures published;
   std::optional<double> first_p16_s;
   std::optional<double> final_error_m;
@@ -43,13 +48,15 @@ struct SeedRunTotals {
 struct SeedRunOptions {
   int jobs = 1;                          // worker processes at once
   std::optional<bool> status_switching;  // override the scenarios'
+  // A child's input error or crash becomes that seed's SeedRun::error instead of an exception.
+  bool keep_errors = false;
   // Called in the parent after each finished seed (in completion order).
   std::function<void(int done, int total, const RunScenario& scenario, const SeedRun& run)>
       progress;
 };
 
 // result[i][k]: scenarios[i] on seeds[k]. A child's input error (e.g. a goal inside an obstacle)
-// is rethrown as InputError, a crashed child as std::runtime_error.
+// is rethrown as InputError, a crashed child as std::runtime_error (unless keep_errors).
 std::vector<std::vector<SeedRun>> RunSeeds(const std::vector<RunScenario>& scenarios,
                                            const std::vector<std::uint64_t>& seeds,
                                            const SeedRunOptions& options);

@@ -13,6 +13,7 @@
 #include "core/io/input_error.h"
 #include "scenarios/checked_run.h"
 #include "scenarios/closed_loop.h"
+#include "scenarios/junit_report.h"
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
@@ -25,10 +26,11 @@ struct RunCliOptions {
   std::vector<std::string> scenarios;
   std::optional<std::uint64_t> seed;
   std::string trace;
+  std::string junit;
   bool json = false;
   bool no_status_switching = false;
   SeedsCliOptions seeds;  // --seeds, --jobs, --min-pass
-  bool seeds_given = false, jobs_given = false, min_pass_given = false;
+  bool seeds_given = false, jobs_given = false, min_pass_given = false, junit_given = false;
 };
 
 std::vector<std::string> PaperSuite() {
@@ -51,6 +53,7 @@ std::vector<std::string> PaperSuite() {
 struct Outcome {
   bool pass = true;
   Json json;
+  JUnitSuite junit;
 };
 
 Json TimelineJson(const std::vector<TimelineEntry>& timeline) {
@@ -134,6 +137,12 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   j["trace_hash"] = HexDigest(r.trace_hash);
   j["timeline"] = TimelineJson(timeline);
   j["checks"] = ChecksJson(r.checks);
+  out.junit.scenario_name = s.name;
+  out.junit.scenario_path = path;
+  out.junit.seed = seed;
+  out.junit.trace_hash = HexDigest(r.trace_hash);
+  out.junit.time_s = wall;
+  out.junit.checks = r.checks;
   return out;
 }
 
@@ -146,8 +155,14 @@ int RunCommand(const RunCliOptions& o) {
                      ": not with --seeds (run one seed with --seed N)");
   }
   const std::vector<std::string> files = o.scenarios.empty() ? PaperSuite() : o.scenarios;
+  if (!o.junit.empty() || o.junit_given) {
+    std::vector<std::string> inputs = files;
+    if (!o.trace.empty()) inputs.push_back(o.trace);
+    CheckJUnitPath(o.junit, inputs);
+  }
   if (o.seeds_given) {
     SeedsCliOptions so = o.seeds;
+    so.junit = o.junit;
     so.json = o.json;
     so.no_status_switching = o.no_status_switching;
     return RunSeedsCommand(files, so);
@@ -159,6 +174,7 @@ int RunCommand(const RunCliOptions& o) {
   for (const auto& f : files) LoadRunScenario(f);
   bool all = true;
   Json json = Json::array();
+  std::vector<JUnitSuite> suites;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (files.size() > 1) {
       std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i] << "\n";
@@ -166,7 +182,9 @@ int RunCommand(const RunCliOptions& o) {
     Outcome r = RunOne(files[i], o, !o.json);
     all = all && r.pass;
     json.push_back(std::move(r.json));
+    suites.push_back(std::move(r.junit));
   }
+  if (!o.junit.empty()) WriteJUnit(o.junit, suites, BuildCommit());
   if (o.json) std::cout << JsonText(files.size() == 1 ? json.front() : json) << "\n";
   return all ? kExitOk : kExitFailed;
 }
@@ -183,6 +201,9 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", o->seed, "Override the scenario's seed");
   sub->add_option("--trace", o->trace, "Write a JSONL trace, one line per localizer update");
   sub->add_flag("--json", o->json, "Print the result as JSON");
+  CLI::Option* junit = sub->add_option(
+      "--junit", o->junit,
+      "Write a JUnit XML report: a testsuite per scenario and seed, a testcase per expectation");
   sub->add_flag("--no-status-switching", o->no_status_switching,
                 "Always update with RISF and publish the best sample (the paper's comparison)");
   CLI::Option* seeds = sub->add_option(
@@ -194,7 +215,8 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   CLI::Option* min_pass = sub->add_option(
       "--min-pass", o->seeds.min_pass,
       "With --seeds: exit 1 when a scenario passes on fewer seeds (default: all of them)");
-  sub->callback([o, seeds, jobs, min_pass, &exit_code] {
+  sub->callback([o, seeds, jobs, min_pass, junit, &exit_code] {
+    o->junit_given = junit->count() > 0;
     o->seeds_given = seeds->count() > 0;
     o->jobs_given = jobs->count() > 0;
     o->min_pass_given = min_pass->count() > 0;

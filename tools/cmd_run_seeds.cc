@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/io/input_error.h"
+#include "scenarios/junit_report.h"
 #include "scenarios/seed_list.h"
 #include "scenarios/seed_runs.h"
 #include "tools/cli_common.h"
@@ -88,14 +89,32 @@ int RunSeedsCommand(const std::vector<std::string>& files, const SeedsCliOptions
   SeedRunOptions ro;
   ro.jobs = o.jobs;
   if (o.no_status_switching) ro.status_switching = false;
+  ro.keep_errors = !o.junit.empty();  // errors become <error> testcases, then exit 2
   const auto t0 = std::chrono::steady_clock::now();
   ro.progress = [t0](int done, int total, const RunScenario& s, const SeedRun& r) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "[" << done << "/" << total << "] " << s.name << " seed " << r.seed << " "
-              << (r.pass ? "PASS" : "FAIL") << " (" << Fixed(wall, 1) << " s)\n";
+              << (r.error  ? "ERROR"
+                  : r.pass ? "PASS"
+                           : "FAIL")
+              << " (" << Fixed(wall, 1) << " s)\n";
   };
   const auto results = RunSeeds(scenarios, seeds, ro);
+  if (!o.junit.empty()) {
+    std::vector<JUnitSuite> suites;
+    std::string first_error;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      for (const SeedRun& r : results[i]) {
+        suites.push_back(
+            {scenarios[i].name, files[i], r.seed, r.trace_hash, r.wall_seconds, r.checks, r.error});
+        if (r.error && first_error.empty()) first_error = *r.error;
+      }
+    }
+    WriteJUnit(o.junit, suites, BuildCommit());
+    if (!first_error.empty())
+      throw InputError(first_error + " (report written to " + o.junit + ")");
+  }
   bool all = true;
   Json list = Json::array();
   for (std::size_t i = 0; i < files.size(); ++i) {

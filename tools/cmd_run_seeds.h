@@ -13,6 +13,7 @@ struct SeedsCliOptions {
   std::string seeds;            // "1-100", "1-10,15"
   int jobs = 1;                 // worker processes
   std::optional<int> min_pass;  // per scenario; default: every seed
+  std::string junit;            // --junit FILE; empty: none
   bool json = false;
   bool no_status_switching = false;
 };

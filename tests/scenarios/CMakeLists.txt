@@ -2,6 +2,7 @@ dsloc_add_test(dsloc_scenarios_tests
   SOURCES
     checked_run_test.cc
     expectations_test.cc
+    junit_report_test.cc
     kidnap_event_test.cc
     localization_block_test.cc
     motion_script_test.cc
@@ -11,7 +12,7 @@ dsloc_add_test(dsloc_scenarios_tests
     seed_runs_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
-  LIBS dsloc_scenarios)
+  LIBS dsloc_scenarios pugixml::pugixml)
 
 # Every scenario under scenarios/ is a test on its default seed: closed-loop scenarios through
 # `dsloc run` (exit 0 only when every expectation holds), simulation-only examples through

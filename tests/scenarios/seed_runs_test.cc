@@ -104,5 +104,24 @@ TEST(SeedRuns, AChildsInputErrorReachesTheParent) {
   }
 }
 
+TEST(SeedRuns, KeepErrorsRecordsTheChildsErrorAndEveryCheck) {
+  const RunScenario bad = Scenario("sr_goal_kept.yaml", "behaviour: {goals: [[12.0, 2.5]]}\n");
+  const RunScenario ok = Scenario("sr_ok_kept.yaml", "");
+  SeedRunOptions o;
+  o.keep_errors = true;
+  const auto r = RunSeeds({bad, ok}, {1, 2}, o);
+  for (const SeedRun& run : r[0]) {
+    EXPECT_FALSE(run.pass);
+    ASSERT_TRUE(run.error.has_value());
+    EXPECT_THAT(*run.error, HasSubstr("is outside the map"));
+  }
+  for (const SeedRun& run : r[1]) {
+    EXPECT_TRUE(run.pass);
+    EXPECT_FALSE(run.error.has_value());
+    EXPECT_FALSE(run.checks.empty());
+    EXPECT_GE(run.wall_seconds, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace dsloc
