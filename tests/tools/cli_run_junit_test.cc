@@ -5,7 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <pugixml.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,14 @@ std::vector<pugi::xml_node> Suites(const pugi::xml_document& doc) {
     out.push_back(s);
   }
   return out;
+}
+
+// The file's text with every time="..." attribute blanked.
+std::string WithoutTimes(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return std::regex_replace(ss.str(), std::regex("time=\"[0-9.]+\""), "time=\"\"");
 }
 
 TEST(CliRunJUnit, PassingAndFailingRun) {
@@ -111,6 +122,10 @@ TEST(CliRunJUnit, SeedsRunOneSuitePerSeed) {
     EXPECT_EQ(Property(suites[i], "seed"), std::to_string(i + 1));
     EXPECT_EQ(Property(suites[i], "trace_hash").size(), 16u);
   }
+  // Apart from the times, the report does not depend on the number of workers.
+  const std::string one = ::testing::TempDir() + "junit_seeds_one.xml";
+  EXPECT_EQ(RunCli("run " + ok + " --seeds 1-3 --jobs 1 --junit " + one).exit_code, 0);
+  EXPECT_EQ(WithoutTimes(one), WithoutTimes(out));
 }
 
 TEST(CliRunJUnit, ChildInputErrorBecomesAnErrorTestcase) {
