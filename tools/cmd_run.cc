@@ -179,7 +179,24 @@ int RunCommand(const RunCliOptions& o) {
     if (files.size() > 1) {
       std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i] << "\n";
     }
-    Outcome r = RunOne(files[i], o, !o.json);
+    std::optional<Outcome> done;
+    try {
+      done = RunOne(files[i], o, !o.json);
+    } catch (const std::exception& e) {
+      // A run that could not be done (e.g. a goal outside the map, found when it starts): the
+      // report gets it as an <error>, then the error goes on to main (exit 2).
+      if (o.junit.empty()) throw;
+      const RunScenario scenario = LoadRunScenario(files[i]);
+      JUnitSuite s;
+      s.scenario_name = scenario.name;
+      s.scenario_path = files[i];
+      s.seed = o.seed.value_or(scenario.sim.config.seed);
+      s.error = e.what();
+      suites.push_back(std::move(s));
+      WriteJUnit(o.junit, suites, BuildCommit());
+      throw;
+    }
+    Outcome& r = *done;
     all = all && r.pass;
     json.push_back(std::move(r.json));
     suites.push_back(std::move(r.junit));

@@ -145,6 +145,20 @@ TEST(CliRunJUnit, ChildInputErrorBecomesAnErrorTestcase) {
   }
 }
 
+TEST(CliRunJUnit, SingleRunThatCannotStartIsAnError) {
+  const std::string goal = Scenario("junit_goal1.yaml", "behaviour: {goals: [[12.0, 2.5]]}\n");
+  const std::string out = ::testing::TempDir() + "junit_goal1.xml";
+  const auto r = RunCli("run " + goal + " --seed 2 --junit " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(out.c_str()));
+  const auto suites = Suites(doc);
+  ASSERT_EQ(suites.size(), 1u);
+  EXPECT_STREQ(suites[0].attribute("name").value(), "junit_goal1 seed 2");
+  EXPECT_THAT(suites[0].child("testcase").child("error").attribute("message").value(),
+              HasSubstr("is outside the map"));
+}
+
 TEST(CliRunJUnit, NeverOntoAnInput) {
   const std::string ok = Scenario("junit_self.yaml", "");
   const auto r = RunCli("run " + ok + " --junit " + ok);
