@@ -117,8 +117,18 @@ void DiscreteStatusLocalizer::Respread(const Observation& obs) {
   filter_.ResetScoreAverages();
   lost_.Reset();
   updated_at_odometry_.reset();
+  ResetConfirmation();
+}
+
+void DiscreteStatusLocalizer::ResetConfirmation() {
   confirmed_ = checked_ = false;
-  unique_streak_ = 0, evidence_ = 0.0;
+  unique_streak_ = 0;
+  evidence_ = 0.0;
+}
+
+bool DiscreteStatusLocalizer::Confirmable() const {
+  const AmbiguityParams& a = params_.ambiguity;
+  return unique_streak_ >= a.confirmations && evidence_ >= a.evidence;
 }
 
 // Beyond the paper: a converged estimate that has not been published yet counts as local only
@@ -128,7 +138,7 @@ void DiscreteStatusLocalizer::Respread(const Observation& obs) {
 // samples move to it, so the filter weighs both places with the scans that follow.
 bool DiscreteStatusLocalizer::UniqueEstimate(const LaserScan& scan, const Pose2& estimate,
                                              bool updated, LocalizerStep& step) {
-  if (checked_ && !updated) return last_unique_;
+  if (checked_ && !updated) return Confirmable();
   const AmbiguityParams& a = params_.ambiguity;
   if (!matcher_) matcher_ = std::make_unique<GlobalScanMatcher>(map_, a.match);
   const AmbiguityVerdict v = CheckAmbiguity(
@@ -142,8 +152,7 @@ bool DiscreteStatusLocalizer::UniqueEstimate(const LaserScan& scan, const Pose2&
   const double margin = v.Margin(a.rival_floor);
   unique_streak_ = margin > 0.0 ? unique_streak_ + 1 : 0;
   evidence_ = margin > 0.0 ? evidence_ + margin : 0.0;
-  last_unique_ = unique_streak_ >= a.confirmations && evidence_ >= a.evidence;
-  return last_unique_;
+  return Confirmable();
 }
 
 LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const LaserScan& scan) {
@@ -231,8 +240,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     if (confirmed_ && dead_reckoning_ &&
         (Distance(step.best, *dead_reckoning_) > a.radius ||
          AngleDistance(step.best.theta, dead_reckoning_->theta) > a.angle)) {
-      confirmed_ = checked_ = false;
-      unique_streak_ = 0, evidence_ = 0.0;
+      ResetConfirmation();
     }
     if (a.enabled && params_.status_switching && !confirmed_ && !step.status.global &&
         !UniqueEstimate(scan, step.best, updated, step)) {
@@ -271,7 +279,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       break;
     case PositionSource::kUnknown:
       dead_reckoning_.reset();
-      if (confirmed_) confirmed_ = checked_ = false, unique_streak_ = 0, evidence_ = 0.0;
+      if (confirmed_) ResetConfirmation();
       break;
     default:
       break;  // P14 / P15: keep integrating odometry from the last known position

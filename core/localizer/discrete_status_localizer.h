@@ -67,6 +67,8 @@ class DiscreteStatusLocalizer {
   bool DueForUpdate(const Pose2& odometry) const;
   bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
                       LocalizerStep& step);
+  void ResetConfirmation();  // a new search: nothing confirmed, no check counted
+  bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 
   OccupancyGrid map_;
   std::optional<FeatureMap> features_;
@@ -88,11 +90,10 @@ class DiscreteStatusLocalizer {
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
   // The ambiguity check (built at its first use): whether the position has been published since
-  // the last global start or respread, and the last check's answer.
+  // the last global start or respread, and whether a check has run since.
   std::unique_ptr<GlobalScanMatcher> matcher_;
   Rng rival_rng_;
   bool confirmed_ = false;
-  bool last_unique_ = false;
   bool checked_ = false;
   int unique_streak_ = 0;  // consecutive checks in which the estimate beat every rival
   double evidence_ = 0.0;  // their summed margins
