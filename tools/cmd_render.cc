@@ -34,7 +34,7 @@ struct RenderOptions {
   int every = 1;
   std::string frames_dir;
   std::optional<double> snapshot;
-  std::string codec = "mp4v";
+  std::string codec = "avc1";
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   bool no_progress = false;
@@ -167,7 +167,9 @@ int RunRenderCommand(const RenderOptions& o) {
   std::cout << "scenario      " << o.scenario << "\n"
             << "seed          " << s.config.seed << "\n"
             << "frames        " << r.frames << " at " << o.fps << " fps, " << w << "x" << h << "\n";
-  if (video) std::cout << "video         " << o.output << " (" << o.codec << ")\n";
+  if (video)
+    std::cout << "video         " << o.output << " (" << o.codec << ": "
+              << CodecDescription(o.codec) << ")\n";
   if (!frames_dir.empty())
     std::cout << "png frames    " << frames_dir << " (every " << every << ")\n";
   char rate[64];
@@ -192,7 +194,8 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--every", opts->every, "With --frames-dir: write every N-th frame as PNG");
   sub->add_option("--frames-dir", opts->frames_dir, "Also write frames as PNG into this folder");
   sub->add_option("--snapshot", opts->snapshot, "Write one PNG (-o FILE.png) at this time (s)");
-  sub->add_option("--codec", opts->codec, "mp4v (default), avc1 or mjpg");
+  sub->add_option("--codec", opts->codec,
+                  "avc1 (default: H.264, plays in browsers), mp4v (MPEG-4 Part 2) or mjpg");
   sub->add_option("--seed", opts->seed, "Override the scenario's seed");
   sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
   sub->add_flag("--no-progress", opts->no_progress, "No progress bar on stderr");

@@ -6,6 +6,7 @@ add_library(dsloc_render STATIC)
 target_sources(dsloc_render PRIVATE
   frame_pipeline.cc
   frame_renderer.cc
+  mp4_faststart.cc
   net_categories.cc
   net_panel.cc
   osmesa_canvas.cc

@@ -12,6 +12,7 @@
 
 #include "core/io/input_error.h"
 #include "sim/render/frame_renderer.h"
+#include "sim/render/mp4_faststart.h"
 
 namespace dsloc {
 namespace {
@@ -30,6 +31,13 @@ int FourccOf(const std::string& codec) {
 struct VideoFile::Impl {
   cv::VideoWriter writer;
 };
+
+std::string CodecDescription(const std::string& codec) {
+  if (codec == "avc1") return "H.264";
+  if (codec == "mp4v") return "MPEG-4 Part 2";
+  if (codec == "mjpg") return "Motion JPEG";
+  return "unknown";
+}
 
 std::string VideoSpecProblem(const VideoSpec& spec) {
   std::error_code ec;
@@ -76,6 +84,12 @@ VideoFile::VideoFile(const VideoSpec& spec) : impl_(std::make_unique<Impl>()), s
                      cv::Size(spec.width, spec.height), true);
   if (!impl_->writer.isOpened()) {
     std::filesystem::remove(temp_, ec);
+    if (spec.codec == "avc1") {
+      throw InputError("cannot write " + spec.path +
+                       ": OpenCV's FFmpeg backend has no H.264 encoder (avc1); install an FFmpeg "
+                       "with libx264 (Debian 12: libavcodec59), or write MPEG-4 Part 2 with "
+                       "--codec mp4v (plays in VLC, not in browsers)");
+    }
     throw InputError("cannot open a " + spec.codec + " video encoder for " + spec.path +
                      " (codec not available in this OpenCV/FFmpeg build, or container mismatch)");
   }
@@ -97,6 +111,16 @@ void VideoFile::Write(const cv::Mat& bgr) {
 void VideoFile::Commit() {
   impl_->writer.release();
   std::error_code ec;
+  // OpenCV's FFmpeg writer puts the metadata last; browsers start sooner with it first.
+  const std::string ext = std::filesystem::path(spec_.path).extension().string();
+  if (ext == ".mp4" || ext == ".m4v" || ext == ".mov") {
+    try {
+      MoveMetadataToFront(temp_);
+    } catch (const std::exception& e) {
+      std::filesystem::remove(temp_, ec);
+      throw InputError("cannot write " + spec_.path + ": " + e.what());
+    }
+  }
   std::filesystem::rename(temp_, spec_.path, ec);
   if (ec) {
     std::filesystem::remove(temp_, ec);

@@ -11,8 +11,10 @@
 namespace dsloc {
 
 struct VideoSpec {
-  std::string path;            // .mp4, .m4v, .mov, .mkv or .avi
-  std::string codec = "mp4v";  // mp4v, avc1 (H.264 when FFmpeg has an encoder) or mjpg
+  std::string path;  // .mp4, .m4v, .mov, .mkv or .avi
+  // avc1: H.264 (yuv420p, plays in browsers; needs an H.264 encoder in FFmpeg, Debian 12's
+  // libavcodec59 has libx264), mp4v: MPEG-4 Part 2 (not in browsers), mjpg: Motion JPEG.
+  std::string codec = "avc1";
   double fps = 30.0;
   int width = 1280, height = 720;
 };
@@ -21,16 +23,23 @@ struct VideoSpec {
 // else the reason (checked before any simulation work).
 std::string VideoSpecProblem(const VideoSpec& spec);
 
+// What a codec name writes, for messages: "H.264" (avc1), "MPEG-4 Part 2" (mp4v), "Motion JPEG"
+// (mjpg); "unknown" otherwise.
+std::string CodecDescription(const std::string& codec);
+
 class VideoFile {
  public:
-  // Opens the temporary file; throws InputError when the spec is bad or the encoder cannot open.
+  // Opens the temporary file; throws InputError when the spec is bad or the encoder cannot open
+  // (for avc1: the message says FFmpeg has no H.264 encoder and names --codec mp4v; no silent
+  // fallback to another codec).
   explicit VideoFile(const VideoSpec& spec);
   ~VideoFile();  // removes the temporary file unless committed
   VideoFile(const VideoFile&) = delete;
   VideoFile& operator=(const VideoFile&) = delete;
 
   void Write(const cv::Mat& bgr);  // CV_8UC3, the spec's size
-  // Closes the encoder and renames the temporary file onto the target path.
+  // Closes the encoder, moves an MP4's metadata before its media data (fast start,
+  // sim/render/mp4_faststart.h) and renames the temporary file onto the target path.
   void Commit();
   std::int64_t frames() const { return frames_; }
   const std::string& temporary_path() const { return temp_; }

@@ -4,6 +4,7 @@ dsloc_add_test(dsloc_render_tests
     cli_render_closed_loop_test.cc
     cli_render_test.cc
     frame_renderer_test.cc
+    mp4_faststart_test.cc
     net_panel_test.cc
     video_pipeline_test.cc
   LIBS dsloc_render)

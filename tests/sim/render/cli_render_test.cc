@@ -39,6 +39,9 @@ TEST(CliRender, WritesAnMp4WithOneFramePerFramePeriodOfSimulatedTime) {
   EXPECT_THAT(r.err, HasSubstr("100%"));  // the progress bar
   EXPECT_EQ(CountFrames(out), 15);
   cv::VideoCapture in(out, cv::CAP_FFMPEG);
+  const auto fourcc = static_cast<int>(in.get(cv::CAP_PROP_FOURCC));
+  EXPECT_EQ(fourcc, cv::VideoWriter::fourcc('a', 'v', 'c', '1'));  // H.264 by default
+  EXPECT_THAT(r.out, HasSubstr("(avc1"));
   EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_WIDTH), 320);
   EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_HEIGHT), 180);
   // The same trace hash as `dsloc sim`.

@@ -1,8 +1,10 @@
-// MP4 output: decodes with OpenCV to the expected frame count and size; frames go through the
+// MP4 output (H.264 and MPEG-4 Part 2): decodes with OpenCV to the expected codec, frame count and
+// size; frames go through the
 // pipeline in order and equal serial rendering; bad specs and failed runs leave no file behind.
 // Source: dsloc render tests.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +65,42 @@ TEST_F(VideoPipelineTest, Mp4DecodesToTheFrameCountAndSize) {
   }
   EXPECT_EQ(frames, 25);
   EXPECT_NEAR(in.get(cv::CAP_PROP_FPS), 10.0, 1e-6);
+}
+
+std::string FourccText(double fourcc) {
+  const auto v = static_cast<std::uint32_t>(fourcc);
+  std::string s;
+  for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff);
+  return s;
+}
+
+TEST_F(VideoPipelineTest, H264Mp4DecodesAsAvc1WithTheFrameCountAndSize) {
+  const std::string path = Temp("render_test_h264.mp4");
+  std::filesystem::remove(path);
+  FrameRenderer r(320, 180);
+  {
+    VideoFile video({path, "avc1", 10.0, 320, 180});
+    for (int k = 0; k < 25; ++k) video.Write(r.Render(At(k)));
+    video.Commit();
+  }
+  cv::VideoCapture in(path, cv::CAP_FFMPEG);
+  ASSERT_TRUE(in.isOpened());
+  EXPECT_EQ(FourccText(in.get(cv::CAP_PROP_FOURCC)), "avc1");
+  EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_WIDTH), 320);
+  EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_HEIGHT), 180);
+  EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_COUNT), 25);
+  int frames = 0;
+  cv::Mat f;
+  while (in.read(f)) {
+    if (frames == 12) {
+      // The decoded frame shows what was rendered (lossy: close, not equal).
+      const cv::Mat want = r.Render(At(12));
+      EXPECT_LT(cv::norm(f, want, cv::NORM_L1) / want.total() / 3, 8.0);
+    }
+    ++frames;
+  }
+  EXPECT_EQ(frames, 25);
+  EXPECT_EQ(VideoSpec{}.codec, "avc1");  // the default
 }
 
 TEST_F(VideoPipelineTest, PipelineDeliversFramesInOrderEqualToSerialRendering) {
