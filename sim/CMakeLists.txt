@@ -8,6 +8,7 @@ target_sources(dsloc_sim PRIVATE
   simulation.cc
   social_force.cc
   trace.cc
+  trace_diff.cc
   trace_format.cc
   world_yaml.cc
 )
