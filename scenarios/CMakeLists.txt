@@ -1,12 +1,14 @@
 # dsloc_scenarios: scenario schema and loader, run loop, expectation checker, run metrics, map
 # inputs (a log or a simulated run) and log replay; the scenario files. Beside it, one library per
-# folder: sweep/ (dsloc_sweep, SQLite), render/ (dsloc_scenario_render, GL through dsloc_render)
-# and synthetic/ (dsloc_synthetic, procedural worlds and scans for tests and benchmarks).
+# folder: sweep/ (dsloc_sweep, SQLite), render/ (dsloc_scenario_render, GL through dsloc_render),
+# artifacts/ (dsloc_run_artifacts, the folder of a failed run) and synthetic/ (dsloc_synthetic,
+# procedural worlds and scans for tests and benchmarks).
 add_library(dsloc_scenarios STATIC)
 target_sources(dsloc_scenarios PRIVATE
   behaviour_controller.cc
   checked_run.cc
   closed_loop.cc
+  determinism_check.cc
   expectations.cc
   expectations_reader.cc
   junit_report.cc
@@ -25,5 +27,6 @@ target_include_directories(dsloc_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim dsloc_core PRIVATE pugixml::pugixml dsloc_warnings)
 add_library(dsloc::scenarios ALIAS dsloc_scenarios)
 add_subdirectory(render)
+add_subdirectory(artifacts)
 add_subdirectory(sweep)
 add_subdirectory(synthetic)

@@ -68,6 +68,7 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
         r.pass = false;
         r.detail = "expected " + FormatMarking(x.places) + " (" + x.where + ") after " +
                    (matched.empty() ? "the start" : matched) + ", never seen";
+        if (x.until < 1e17) r.failed_at_s = x.until;
         break;
       }
       matched = FormatMarking(timeline[found].marking) + " at " +
@@ -80,6 +81,7 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
                        FormatFixed(timeline[found].time) + " s but left at " +
                        FormatFixed(timeline[i].time) + " s for " +
                        FormatMarking(timeline[i].marking);
+            r.failed_at_s = timeline[i].time;
             break;
           }
         }
@@ -98,6 +100,7 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
         if (std::find(u.marking.begin(), u.marking.end(), p) == u.marking.end()) continue;
         if (hits++ == 0) {
           r.detail = p + " at " + FormatFixed(u.time) + " s in " + FormatMarking(u.marking);
+          r.failed_at_s = u.time;
         }
         break;
       }
@@ -135,8 +138,11 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     ExpectationResult r{"max position error < " + FormatFixed(*e.max_error_below) + " m", true, ""};
     double worst = 0.0;
     int unknown = 0;
+    std::optional<double> first_bad;
     for (const UpdateRecord& u : records) {
       if (u.time < e.error_from || u.time > e.error_until) continue;
+      const bool bad = !u.position_error || !(*u.position_error < *e.max_error_below);
+      if (bad && !first_bad) first_bad = u.time;
       if (!u.position_error) {
         ++unknown;
         continue;
@@ -144,6 +150,7 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
       worst = std::max(worst, *u.position_error);
     }
     r.pass = worst < *e.max_error_below && unknown == 0;
+    if (!r.pass) r.failed_at_s = first_bad;
     r.detail = "max " + FormatFixed(worst, 3) + " m" +
                (unknown ? ", position unknown in " + std::to_string(unknown) + " updates" : "");
     out.push_back(r);
@@ -151,11 +158,13 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
   if (e.converge_before) {
     ExpectationResult r{"first P16 before " + FormatFixed(*e.converge_before) + " s", false, ""};
     r.detail = "never in P16";
+    r.failed_at_s = *e.converge_before;  // when the run is still not in P16 by then
     for (const UpdateRecord& u : records) {
       if (std::find(u.marking.begin(), u.marking.end(), net_place::kFromLocalizer) !=
           u.marking.end()) {
         r.pass = u.time < *e.converge_before;
         r.detail = "at " + FormatFixed(u.time) + " s";
+        if (r.pass) r.failed_at_s.reset();
         break;
       }
     }
@@ -163,6 +172,8 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
   }
   for (const MeasureExpectation& x : e.measures) {
     double lo = 1e300, hi = -1e300;
+    // A bound that one update can break (max below, min above): its first breach.
+    std::optional<double> first_breach;
     for (const UpdateRecord& u : records) {
       if (u.time < x.from || u.time > x.until) continue;
       const double v = x.measure == "corruption_percent"    ? u.corruption_percent
@@ -171,6 +182,9 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
       if (!std::isfinite(v)) continue;  // e.g. no corruption ratio while the position is unknown
       lo = std::min(lo, v);
       hi = std::max(hi, v);
+      const bool breach =
+          (x.max_below && !(v < *x.max_below)) || (x.min_above && !(v > *x.min_above));
+      if (breach && !first_breach) first_breach = u.time;
     }
     ExpectationResult r{x.measure, true, ""};
     std::string want;
@@ -194,6 +208,11 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     r.detail =
         hi < lo ? "no update in the window" : "min " + FormatFixed(lo) + ", max " + FormatFixed(hi);
     if (hi < lo) r.pass = false;
+    // A bound that needs something to happen (max above, min below) fails at the window's end.
+    if (!r.pass) {
+      r.failed_at_s = first_breach;
+      if (!r.failed_at_s && x.until < 1e17) r.failed_at_s = x.until;
+    }
     out.push_back(r);
   }
   return out;

@@ -66,6 +66,10 @@ struct ExpectationResult {
   std::string name;
   bool pass = false;
   std::string detail;  // expected vs actual, readable
+  // A failed check: the simulated time (s) from which the run could no longer pass it (the first
+  // offending update, or the end of the window it had to happen in); none: judged at the end of
+  // the run (e.g. the final error). Not set for passed checks.
+  std::optional<double> failed_at_s = std::nullopt;
 };
 
 // `valid_places` lists the net's place ids, `categories` its categories (place id lists):

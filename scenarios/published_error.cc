@@ -49,6 +49,7 @@ PublishedErrorFigures MeasurePublishedError(const std::vector<UpdateRecord>& rec
     const bool wrong = !(error < bounds.max_below) || !(angle < bounds.max_angle_below_deg);
     if (wrong) {
       ++f.wrong_published_scans;
+      if (!f.first_wrong_s) f.first_wrong_s = u.time;
     } else if (!f.first_correct_s) {
       f.first_correct_s = u.time;
     }
@@ -62,6 +63,7 @@ ExpectationResult CheckPublishedError(const PublishedErrorFigures& f,
   r.name = "published pose error < " + FormatFixed(bounds.max_below) + " m and < " +
            FormatFixed(bounds.max_angle_below_deg, 1) + " deg";
   r.pass = f.wrong_published_scans == 0;
+  if (!r.pass) r.failed_at_s = f.first_wrong_s;
   const std::string grace = f.grace_scans == 0 ? ""
                                                : ", " + std::to_string(f.grace_scans) + " within " +
                                                      FormatFixed(bounds.grace_after_kidnap, 1) +

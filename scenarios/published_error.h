@@ -22,6 +22,7 @@ struct PublishedErrorFigures {
   std::optional<double> worst_error_at_s;  // when the worst position error was published
   std::optional<double> first_correct_s;   // the first judged P16 scan within both bounds
   int p16_left_count = 0;  // marking went from holding P16 to not holding it (every scan)
+  std::optional<double> first_wrong_s;  // the first judged P16 scan outside a bound
 };
 
 // One function for closed-loop runs (truth) and replays (reference poses): `records` in time

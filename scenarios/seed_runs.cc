@@ -46,7 +46,7 @@ Json ToWire(const SeedRun& r) {
   const PublishedErrorFigures& p = r.published;
   j["published"] = {p.published_scans,      p.grace_scans,          p.wrong_published_scans,
                     Opt(p.worst_error_m),   Opt(p.worst_angle_deg), Opt(p.worst_error_at_s),
-                    Opt(p.first_correct_s), p.p16_left_count};
+                    Opt(p.first_correct_s), p.p16_left_count,       Opt(p.first_wrong_s)};
   j["first_p16_s"] = Opt(r.first_p16_s);
   j["final_error_m"] = Opt(r.final_error_m);
   j["trace_hash"] = r.trace_hash;
@@ -65,8 +65,8 @@ SeedRun FromWire(const Json& j) {
   }
   r.wall_seconds = j["wall_seconds"].get<double>();
   const Json& p = j["published"];
-  r.published = {p[0].get<int>(), p[1].get<int>(), p[2].get<int>(), OptFrom(p[3]),
-                 OptFrom(p[4]),   OptFrom(p[5]),   OptFrom(p[6]),   p[7].get<int>()};
+  r.published = {p[0].get<int>(), p[1].get<int>(), p[2].get<int>(), OptFrom(p[3]), OptFrom(p[4]),
+                 OptFrom(p[5]),   OptFrom(p[6]),   p[7].get<int>(), OptFrom(p[8])};
   r.first_p16_s = OptFrom(j["first_p16_s"]);
   r.final_error_m = OptFrom(j["final_error_m"]);
   r.trace_hash = j["trace_hash"].get<std::string>();

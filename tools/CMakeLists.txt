@@ -8,6 +8,8 @@ target_sources(dsloc PRIVATE
   cmd_render.cc
   cmd_replay.cc
   cmd_run.cc
+  cmd_run_artifacts.cc
+  cmd_run_determinism.cc
   cmd_run_seeds.cc
   cmd_sim.cc
   cmd_sweep.cc
@@ -15,7 +17,7 @@ target_sources(dsloc PRIVATE
 )
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_render dsloc_sweep
+target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_render dsloc_run_artifacts dsloc_sweep
                       CLI11::CLI11 opencv_core opencv_imgcodecs dsloc_warnings)
 
 if(DSLOC_BUILD_BENCHMARKS)

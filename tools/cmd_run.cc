@@ -17,6 +17,8 @@
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_run_artifacts.h"
+#include "tools/cmd_run_determinism.h"
 #include "tools/cmd_run_seeds.h"
 
 namespace dsloc::cli {
@@ -27,10 +29,13 @@ struct RunCliOptions {
   std::optional<std::uint64_t> seed;
   std::string trace;
   std::string junit;
+  std::string artifacts;
   bool json = false;
   bool no_status_switching = false;
+  bool check_determinism = false;
   SeedsCliOptions seeds;  // --seeds, --jobs, --min-pass
-  bool seeds_given = false, jobs_given = false, min_pass_given = false, junit_given = false;
+  bool seeds_given = false, jobs_given = false, min_pass_given = false, junit_given = false,
+       artifacts_given = false;
 };
 
 std::vector<std::string> PaperSuite() {
@@ -143,6 +148,11 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   out.junit.trace_hash = HexDigest(r.trace_hash);
   out.junit.time_s = wall;
   out.junit.checks = r.checks;
+  if (!out.pass && !o.artifacts.empty()) {
+    const FailureArtifacts a = KeepFailedRun(o.artifacts, path, s, seed, o.no_status_switching);
+    j["artifacts"] = a.written ? Json(a.folder) : Json(nullptr);
+    if (print) std::cout << "  " << DescribeArtifacts(a) << "\n";
+  }
   return out;
 }
 
@@ -154,7 +164,20 @@ int RunCommand(const RunCliOptions& o) {
     throw InputError(std::string(o.seed ? "--seed" : "--trace") +
                      ": not with --seeds (run one seed with --seed N)");
   }
+  if (o.check_determinism &&
+      (o.seeds_given || !o.trace.empty() || o.junit_given || o.artifacts_given)) {
+    throw InputError(std::string("--check-determinism: not with ") +
+                     (o.seeds_given      ? "--seeds"
+                      : !o.trace.empty() ? "--trace"
+                      : o.junit_given    ? "--junit"
+                                         : "--artifacts") +
+                     " (it compares the traces of two runs of one seed)");
+  }
+  if (o.artifacts_given) PrepareArtifactsFolder(o.artifacts);
   const std::vector<std::string> files = o.scenarios.empty() ? PaperSuite() : o.scenarios;
+  if (o.check_determinism) {
+    return RunDeterminismCommand(files, {o.seed, o.no_status_switching, o.json});
+  }
   if (!o.junit.empty() || o.junit_given) {
     std::vector<std::string> inputs = files;
     if (!o.trace.empty()) inputs.push_back(o.trace);
@@ -163,6 +186,7 @@ int RunCommand(const RunCliOptions& o) {
   if (o.seeds_given) {
     SeedsCliOptions so = o.seeds;
     so.junit = o.junit;
+    so.artifacts = o.artifacts;
     so.json = o.json;
     so.no_status_switching = o.no_status_switching;
     return RunSeedsCommand(files, so);
@@ -221,8 +245,16 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   CLI::Option* junit = sub->add_option(
       "--junit", o->junit,
       "Write a JUnit XML report: a testsuite per scenario and seed, a testcase per expectation");
+  CLI::Option* artifacts = sub->add_option(
+      "--artifacts", o->artifacts,
+      "For every failing run write DIR/<scenario>_seed<N>/: trace.jsonl, clip.mp4 (H.264, the 10 s "
+      "before the first failed check) and README.txt (the command reproducing it, the failed "
+      "checks); passing runs write nothing");
   sub->add_flag("--no-status-switching", o->no_status_switching,
                 "Always update with RISF and publish the best sample (the paper's comparison)");
+  sub->add_flag("--check-determinism", o->check_determinism,
+                "Run each scenario twice in separate processes and compare the traces; exit 1 "
+                "naming the first differing trace row (line and field) when they differ");
   CLI::Option* seeds = sub->add_option(
       "--seeds", o->seeds.seeds,
       "Run every scenario on these seeds (e.g. 1-100 or 1-10,15) in forked workers; prints the "
@@ -232,8 +264,9 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   CLI::Option* min_pass = sub->add_option(
       "--min-pass", o->seeds.min_pass,
       "With --seeds: exit 1 when a scenario passes on fewer seeds (default: all of them)");
-  sub->callback([o, seeds, jobs, min_pass, junit, &exit_code] {
+  sub->callback([o, seeds, jobs, min_pass, junit, artifacts, &exit_code] {
     o->junit_given = junit->count() > 0;
+    o->artifacts_given = artifacts->count() > 0;
     o->seeds_given = seeds->count() > 0;
     o->jobs_given = jobs->count() > 0;
     o->min_pass_given = min_pass->count() > 0;

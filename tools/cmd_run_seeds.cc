@@ -4,19 +4,20 @@
 
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 #include "core/io/input_error.h"
 #include "scenarios/junit_report.h"
 #include "scenarios/seed_list.h"
 #include "scenarios/seed_runs.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_run_artifacts.h"
 
 namespace dsloc::cli {
 namespace {
 
 std::string Reproduce(const std::string& file, std::uint64_t seed, const SeedsCliOptions& o) {
-  return "dsloc run " + file + " --seed " + std::to_string(seed) +
-         (o.no_status_switching ? " --no-status-switching" : "");
+  return ReproduceCommand(file, seed, o.no_status_switching);
 }
 
 std::string FailedNames(const SeedRun& r) {
@@ -115,6 +116,19 @@ int RunSeedsCommand(const std::vector<std::string>& files, const SeedsCliOptions
     if (!first_error.empty())
       throw InputError(first_error + " (report written to " + o.junit + ")");
   }
+  // The folder of each failing seed (run again here, in seed order); not for runs that could not
+  // be done (an <error>).
+  std::vector<std::vector<std::optional<FailureArtifacts>>> kept(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    kept[i].resize(results[i].size());
+    if (o.artifacts.empty()) continue;
+    for (std::size_t k = 0; k < results[i].size(); ++k) {
+      const SeedRun& r = results[i][k];
+      if (r.pass || r.error) continue;
+      kept[i][k] =
+          KeepFailedRun(o.artifacts, files[i], scenarios[i], r.seed, o.no_status_switching);
+    }
+  }
   bool all = true;
   Json list = Json::array();
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -131,16 +145,22 @@ int RunSeedsCommand(const std::vector<std::string>& files, const SeedsCliOptions
       j["pass"] = pass;
       j["published"] = TotalsJson(t);
       Json runs = Json::array();
-      for (const SeedRun& r : results[i]) runs.push_back(RunJson(files[i], r, o));
+      for (std::size_t k = 0; k < results[i].size(); ++k) {
+        Json run = RunJson(files[i], results[i][k], o);
+        if (kept[i][k]) run["artifacts"] = kept[i][k]->written ? Json(kept[i][k]->folder) : Json();
+        runs.push_back(std::move(run));
+      }
       j["runs"] = std::move(runs);
       list.push_back(std::move(j));
       continue;
     }
     std::cout << "== " << scenarios[i].name << "  (" << files[i] << ", seeds " << o.seeds << ")\n";
-    for (const SeedRun& r : results[i]) {
+    for (std::size_t k = 0; k < results[i].size(); ++k) {
+      const SeedRun& r = results[i][k];
       if (r.pass) continue;
       std::cout << "  FAIL seed " << r.seed << ": " << Reproduce(files[i], r.seed, o) << "  ["
                 << FailedNames(r) << "]\n";
+      if (kept[i][k]) std::cout << "    " << DescribeArtifacts(*kept[i][k]) << "\n";
     }
     std::cout << "  " << TotalsLine(t) << "\n";
     std::cout << "  " << t.passed << "/" << t.seeds << " seeds pass (at least " << min_pass

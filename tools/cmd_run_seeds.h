@@ -14,6 +14,7 @@ struct SeedsCliOptions {
   int jobs = 1;                 // worker processes
   std::optional<int> min_pass;  // per scenario; default: every seed
   std::string junit;            // --junit FILE; empty: none
+  std::string artifacts;        // --artifacts DIR; empty: none
   bool json = false;
   bool no_status_switching = false;
 };

@@ -50,12 +50,15 @@ FramedRunSummary RunClosedLoopWithFrames(const RunScenario& scenario, const Fram
   const int hz = s.sim.config.physics_hz;
   if (schedule.only_at) {
     s.sim.duration = std::min(s.sim.duration, (TickAtOrAfter(*schedule.only_at, hz) + 1.0) / hz);
+  } else if (schedule.stop_after_last && schedule.frames > 0) {
+    const double last = schedule.start + static_cast<double>(schedule.frames - 1) / schedule.fps;
+    s.sim.duration = std::min(s.sim.duration, (TickAtOrAfter(last, hz) + 1.0) / hz);
   }
   const std::uint64_t shown_seed = seed.value_or(s.sim.config.seed);
   const std::string title = std::filesystem::path(s.sim.file).filename().string();
   auto frame_tick = [&](std::int64_t k) {
     if (schedule.only_at) return TickAtOrAfter(*schedule.only_at, hz);
-    return TickAtOrAfter(static_cast<double>(k) / schedule.fps, hz);
+    return TickAtOrAfter(schedule.start + static_cast<double>(k) / schedule.fps, hz);
   };
   std::optional<SimFrameRecorder> recorder;
   std::optional<LoopRecord> latest;

@@ -2,6 +2,7 @@
 // Source: dsloc rendering rules (video time follows simulation time).
 #include "scenarios/render/render_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -32,6 +33,15 @@ FrameSchedule SnapshotSchedule(double time) {
   return s;
 }
 
+FrameSchedule ClipSchedule(double from, double to, double fps) {
+  FrameSchedule s;
+  s.fps = fps;
+  s.start = from;
+  s.frames = std::max<std::int64_t>(1, std::llround((to - from) * fps));
+  s.stop_after_last = true;
+  return s;
+}
+
 FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule& schedule,
                                const FrameCallback& on_frame) {
   Simulation sim(scenario.config);
@@ -42,7 +52,7 @@ FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule&
                             std::filesystem::path(scenario.file).filename().string());
   auto frame_tick = [&](std::int64_t k) {
     if (schedule.only_at) return TickAtOrAfter(*schedule.only_at, hz);
-    return TickAtOrAfter(static_cast<double>(k) / schedule.fps, hz);
+    return TickAtOrAfter(schedule.start + static_cast<double>(k) / schedule.fps, hz);
   };
   FramedRunSummary out;
   auto emit = [&] {
@@ -55,7 +65,7 @@ FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule&
   };
   emit();
   while (sim.tick() < total_ticks) {
-    if (schedule.only_at && out.frames >= schedule.frames) break;
+    if ((schedule.only_at || schedule.stop_after_last) && out.frames >= schedule.frames) break;
     sim.Command(scenario.motion.At(sim.time()));
     for (const ScanEvent& e : sim.Step()) {
       hash.Add(e, sim.crowd().ActiveCount());

@@ -12,16 +12,21 @@
 
 namespace dsloc {
 
-// Frame k shows the state at the first tick whose time is >= k / fps.
+// Frame k shows the state at the first tick whose time is >= start + k / fps.
 struct FrameSchedule {
   double fps = 30.0;
   std::int64_t frames = 0;        // frames 0 .. frames-1
   std::optional<double> only_at;  // a single frame at this time (s); the run stops after it
+  double start = 0.0;             // s, the time of frame 0
+  bool stop_after_last = false;   // the run stops after the last frame (a clip)
 };
 
 // A video of the whole run: round(duration * fps) frames (60 s at 30 fps = 1800).
 FrameSchedule VideoSchedule(double duration, double fps);
 FrameSchedule SnapshotSchedule(double time);
+// A clip of [from, to) s: round((to - from) * fps) frames (at least 1) from `from`, the run
+// stopped after the last one.
+FrameSchedule ClipSchedule(double from, double to, double fps);
 
 struct FramedRunSummary {
   std::int64_t ticks = 0;

@@ -1,6 +1,7 @@
 dsloc_add_test(dsloc_scenarios_tests
   SOURCES
     checked_run_test.cc
+    determinism_check_test.cc
     expectations_test.cc
     junit_report_test.cc
     kidnap_event_test.cc
@@ -59,6 +60,7 @@ endforeach()
 dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
 
 add_subdirectory(render)
+add_subdirectory(artifacts)
 
 # Multi-seed rates of the paper scenarios on 10-20 seeds each (a few minutes in all): labelled
 # `rates`, part of the default test run.

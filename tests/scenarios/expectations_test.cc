@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
+#include <optional>
+
 namespace dsloc {
 namespace {
 
@@ -103,6 +106,42 @@ TEST(Expectations, TimeWindowsPoseErrorMeasuresAndConvergence) {
   EXPECT_EQ(failed, 4);  // window, final error, converge_before, corruption peak
   EXPECT_DOUBLE_EQ(MaxPositionError(run, 0, 9), 0.3);
   EXPECT_DOUBLE_EQ(MaxPositionError(run, 1.5, 9), 0.2);
+}
+
+TEST(Expectations, AFailedCheckKnowsWhenItFailed) {
+  const Expectations e = Read(
+      "markings:\n  - {places: [P16], window: [0, 2]}\n  - {places: [P15], window: [2, 6]}\n"
+      "pose_error: {final_below: 0.1, max_below: 0.5, window: [1, 9]}\n"
+      "converge_before: 2.5\n"
+      "never: [P13]\n"
+      "measures:\n  - {measure: corruption_percent, max_below: 50, window: [0, 9]}\n"
+      "  - {measure: corruption_percent, max_above: 90, window: [0, 7]}\n");
+  const std::vector<UpdateRecord> run = {At(0, {"P17"}), At(3, {"P16"}, 0.3, 40),
+                                         At(4, {"P13", "P16"}, 0.7, 60), At(5, {"P16"}, 0.9)};
+  const auto r = CheckExpectations(e, run);
+  std::map<std::string, std::optional<double>> at;
+  for (const auto& c : r) {
+    EXPECT_FALSE(c.pass) << c.name;
+    at[c.name.substr(0, c.name.find(' '))] = c.failed_at_s;
+  }
+  EXPECT_EQ(at["marking"], 2.0);         // P16 had to come by 2 s
+  EXPECT_EQ(at["never"], 4.0);           // the first update that marks P13
+  EXPECT_EQ(at["final"], std::nullopt);  // judged at the end
+  EXPECT_EQ(at["max"], 4.0);             // the first error >= 0.5 m in the window
+  EXPECT_EQ(at["first"], 2.5);           // still not in P16 by then
+  ASSERT_EQ(r.size(), 7u);
+  EXPECT_EQ(r[5].failed_at_s, 4.0);  // corruption 60 >= 50: the first breach
+  EXPECT_EQ(r[6].failed_at_s, 7.0);  // a peak above 90 never came: the window's end
+  // A marking left after `stay` fails when it is left; a passed check carries no time.
+  std::vector<UpdateRecord> left = run;
+  left.push_back(At(6, {"P15"}, 0.2));
+  const auto stay =
+      CheckExpectations(Read("converge_before: 9\nmarkings: [{places: [P16], stay: true}]"), left);
+  ASSERT_EQ(stay.size(), 2u);
+  EXPECT_FALSE(stay[0].pass);
+  EXPECT_EQ(stay[0].failed_at_s, 6.0) << stay[0].detail;
+  EXPECT_TRUE(stay[1].pass);
+  EXPECT_EQ(stay[1].failed_at_s, std::nullopt);
 }
 
 TEST(Expectations, NeverNamesTheFirstUpdateThatMarksAForbiddenPlace) {

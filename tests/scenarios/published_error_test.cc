@@ -45,10 +45,15 @@ TEST(PublishedError, AWrongPublishedScanFailsTheCheck) {
   EXPECT_EQ(r.name, "published pose error < 0.50 m and < 10.0 deg");
   EXPECT_THAT(r.detail, HasSubstr("2 of 4 published scans wrong; worst 0.800 m (at 0.20 s)"));
   EXPECT_THAT(r.detail, HasSubstr("12.0 deg"));
+  EXPECT_DOUBLE_EQ(*f.first_wrong_s, 0.2);  // the check failed with the first wrong scan
+  EXPECT_EQ(r.failed_at_s, 0.2);
   // At the bound is not below it.
   EXPECT_EQ(MeasurePublishedError({Scan(0.1, true, 0.5)}, bounds).wrong_published_scans, 1);
   const std::vector<UpdateRecord> good = {Scan(0.1, true, 0.1), Scan(0.2, false, 2.0)};
-  EXPECT_TRUE(CheckPublishedError(MeasurePublishedError(good, bounds), bounds).pass);
+  const PublishedErrorFigures fine = MeasurePublishedError(good, bounds);
+  EXPECT_FALSE(fine.first_wrong_s.has_value());
+  EXPECT_TRUE(CheckPublishedError(fine, bounds).pass);
+  EXPECT_FALSE(CheckPublishedError(fine, bounds).failed_at_s.has_value());
 }
 
 TEST(PublishedError, TheGraceAfterAKidnapExcludesTheScansRightAfterIt) {

@@ -2,11 +2,13 @@ dsloc_add_test(dsloc_cli_tests
   SOURCES
     cli_keys_test.cc
     cli_net_test.cc
+    cli_run_artifacts_test.cc
+    cli_run_determinism_test.cc
     cli_run_junit_test.cc
     cli_run_seeds_test.cc
     cli_run_test.cc
     cli_sim_test.cc
-  LIBS dsloc_core nlohmann_json::nlohmann_json pugixml::pugixml)
+  LIBS dsloc_core nlohmann_json::nlohmann_json pugixml::pugixml opencv_videoio)
 target_compile_definitions(dsloc_cli_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_tests dsloc)
 
