@@ -7,9 +7,10 @@ set -uo pipefail
 dsloc=$1 src=$2 work=$3
 skip() { echo "SKIP: $*"; exit 77; }
 for b in munged slurmctld slurmd sbatch squeue; do
-  command -v "$b" >/dev/null || skip "$b not installed (Debian: slurm-wlm munge)"
+  command -v "$b" >/dev/null ||
+    skip "$b not installed; enable this test with: sudo apt-get install -y slurm-wlm munge"
 done
-[ "$(id -u)" -eq 0 ] || skip "needs root to start slurmd"
+[ "$(id -u)" -eq 0 ] || skip "needs root to start slurmd; run the tests as root (sudo ctest ...)"
 rm -rf "$work" && mkdir -p "$work"/{spool,state,munge,shards} && cd "$work" || exit 1
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; }
