@@ -15,6 +15,7 @@
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/video_file.h"
+#include "sim/trace.h"
 #include "sim/trace_format.h"
 
 namespace dsloc {
@@ -46,7 +47,8 @@ std::string Readme(const ArtifactRun& run, const RunResult& r, const FirstFailur
                    const ArtifactOptions& o) {
   std::ostringstream s;
   s << "dsloc run failed: " << run.scenario.name << ", seed " << run.seed << "\n"
-    << "scenario: " << run.scenario_path << "\n\n"
+    << "scenario: " << run.scenario_path << "\n"
+    << "trace hash: " << HexDigest(r.trace_hash) << "\n\n"
     << "Reproduce (from the folder the run was started in):\n  " << run.command << "\n\n"
     << "Failed checks (the check names the expected value, after the colon the actual one):\n";
   for (const ExpectationResult& c : r.checks) {

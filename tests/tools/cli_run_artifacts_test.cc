@@ -76,6 +76,14 @@ TEST(CliRunArtifacts, AFailingRunGivesAJUnitFailureAndItsFolder) {
   EXPECT_EQ(clip.get(cv::CAP_PROP_FRAME_HEIGHT), 720);
   EXPECT_GE(clip.get(cv::CAP_PROP_FRAME_COUNT), 1);
   const std::string readme = Read(folder / "README.txt");
+  // The folder's run is the failing run: the same trace hash as the report's.
+  std::string hash;
+  for (const pugi::xml_node p : suite.child("properties").children("property")) {
+    if (std::string(p.attribute("name").value()) == "trace_hash")
+      hash = p.attribute("value").value();
+  }
+  ASSERT_EQ(hash.size(), 16u);
+  EXPECT_THAT(readme, HasSubstr("trace hash: " + hash + "\n"));
   EXPECT_THAT(readme, HasSubstr("dsloc run " + scenario + " --seed 2\n"));
   EXPECT_THAT(readme, HasSubstr("FAIL never [P2]: P2 at "));
   EXPECT_THAT(readme, HasSubstr("FAIL final position error < 0.00 m: was "));
