@@ -12,3 +12,4 @@ dsloc_library(dsloc_core_io
     yaml_map.cc
   PUBLIC dsloc_features dsloc_petri yaml-cpp
   PRIVATE opencv_imgcodecs ZLIB::ZLIB pugixml::pugixml)
+add_subdirectory(mcap)

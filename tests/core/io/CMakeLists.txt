@@ -10,3 +10,6 @@ dsloc_add_test(dsloc_core_io_tests
 dsloc_add_test(dsloc_carmen_log_tests
   SOURCES carmen_log_test.cc
   LIBS dsloc_core_io ZLIB::ZLIB)
+dsloc_add_test(dsloc_mcap_tests
+  SOURCES mcap/writer_reader_test.cc
+  LIBS dsloc_mcap)
