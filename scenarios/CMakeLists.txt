@@ -1,7 +1,8 @@
 # dsloc_scenarios: scenario schema and loader, run loop, expectation checker, run metrics, map
 # inputs (a log or a simulated run) and log replay; the scenario files. Beside it, one library per
-# folder: sweep/ (dsloc_sweep, SQLite), render/ (dsloc_scenario_render, GL through dsloc_render)
-# and synthetic/ (dsloc_synthetic, procedural worlds and scans for tests and benchmarks).
+# folder: mcap/ (dsloc_scenario_mcap, Foxglove channels in MCAP), sweep/ (dsloc_sweep, SQLite),
+# render/ (dsloc_scenario_render, GL through dsloc_render) and synthetic/ (dsloc_synthetic,
+# procedural worlds and scans for tests and benchmarks).
 add_library(dsloc_scenarios STATIC)
 target_sources(dsloc_scenarios PRIVATE
   behaviour_controller.cc
@@ -24,6 +25,7 @@ target_sources(dsloc_scenarios PRIVATE
 target_include_directories(dsloc_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim dsloc_core PRIVATE pugixml::pugixml dsloc_warnings)
 add_library(dsloc::scenarios ALIAS dsloc_scenarios)
+add_subdirectory(mcap)
 add_subdirectory(render)
 add_subdirectory(sweep)
 add_subdirectory(synthetic)

@@ -156,6 +156,7 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
         r.goal = behaviour.goal();
       }
       if (options.on_update) options.on_update(r);
+      if (options.on_observe) options.on_observe(r, LoopView{sim, map, localizer, e});
       r.samples = SampleSet();
       result.records.push_back(std::move(r));
     }

@@ -35,6 +35,16 @@ struct LoopRecord {
   std::optional<Vec2> goal;             // the behaviour's current goal
 };
 
+// Read-only views of the loop right after a localizer update, for recorders (e.g. MCAP export):
+// the simulation (crowd, time), the map the localizer runs on, the localizer (samples, net and
+// its firing log) and the scan event the update used.
+struct LoopView {
+  const Simulation& sim;
+  const OccupancyGrid& map;
+  const DiscreteStatusLocalizer& localizer;
+  const ScanEvent& event;
+};
+
 struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<bool> status_switching;              // override the scenario's
@@ -42,6 +52,8 @@ struct RunOptions {
   bool record_samples = false;  // fill LoopRecord's samples, corrupted, path and goal
   // Called after every simulation step with its scan events (after their updates); read only.
   std::function<void(const Simulation&, const std::vector<ScanEvent>&)> on_step;
+  // Called after on_update with the same record and the loop's views; read only.
+  std::function<void(const LoopRecord&, const LoopView&)> on_observe;
 };
 
 struct RunResult {

@@ -27,6 +27,7 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   for (std::size_t i = 0; i < src.inputs.size(); ++i) {
     const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
     const double t = src.times[i];
+    if (options.on_scan) options.on_scan(i, s, loc);
     if (out.timeline.empty() || s.marking != out.timeline.back().marking) {
       out.timeline.push_back({t, i, s.marking, Distance(s.best, src.reference[i])});
     }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/common/trajectory_error.h"
+#include "core/localizer/discrete_status_localizer.h"
 #include "core/localizer/localizer_params.h"
 #include "scenarios/map_source.h"
 #include "scenarios/published_error.h"
@@ -41,6 +42,10 @@ struct ReplayOptions {
   std::uint64_t seed = 1;
   // Called after every 100th scan with (scans done, scans in the source).
   std::function<void(std::size_t done, std::size_t total)> progress;
+  // Called after the update of every scan (index into the source) with its step and the
+  // localizer (samples, net log); read only.
+  std::function<void(std::size_t scan, const LocalizerStep&, const DiscreteStatusLocalizer&)>
+      on_scan;
 };
 
 ReplayResult ReplayLog(const MapSource& source, const OccupancyGrid& map,

@@ -9,7 +9,8 @@
 
 namespace dsloc {
 
-SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink) {
+SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink,
+                     const ScanObserver& observe) {
   Simulation sim(scenario.config);
   SimRunSummary out;
   TraceHash hash;
@@ -25,6 +26,7 @@ SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink) {
       out.pedestrian_hits += e.scan.stats.pedestrian_hits;
       if (sink)
         sink(TraceLine(e, lasers[static_cast<std::size_t>(e.laser)].name, sim.time(), people));
+      if (observe) observe(sim, e);
     }
     out.max_pedestrians = std::max(out.max_pedestrians, sim.crowd().ActiveCount());
   }

@@ -23,7 +23,10 @@ struct SimRunSummary {
 };
 
 using TraceSink = std::function<void(const std::string& jsonl_line)>;
+// Called for every scan event, after the trace line, with the simulation; read only.
+using ScanObserver = std::function<void(const Simulation& sim, const ScanEvent& event)>;
 
-SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink = nullptr);
+SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink = nullptr,
+                     const ScanObserver& observe = nullptr);
 
 }  // namespace dsloc

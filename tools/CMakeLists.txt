@@ -15,7 +15,7 @@ target_sources(dsloc PRIVATE
 )
 target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_render dsloc_sweep
+target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_mcap dsloc_scenario_render dsloc_sweep
                       CLI11::CLI11 opencv_core opencv_imgcodecs dsloc_warnings)
 
 if(DSLOC_BUILD_BENCHMARKS)

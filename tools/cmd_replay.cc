@@ -6,15 +6,18 @@
 
 #include "core/io/map_server.h"
 #include "scenarios/log_replay.h"
+#include "scenarios/mcap/run_mcap.h"
 #include "scenarios/run_scenario.h"
 #include "sim/trace_format.h"
 #include "tools/cli_common.h"
+#include "tools/cli_mcap.h"
 
 namespace dsloc::cli {
 namespace {
 
 struct ReplayCliOptions {
   std::string log, map, localization;
+  McapCliOptions mcap;
   std::uint64_t seed = 1;
   bool features = false, skip_malformed = false, json = false, quiet = false;
 };
@@ -56,7 +59,9 @@ int RunReplay(const ReplayCliOptions& o) {
       std::cerr << "replay: " << done << "/" << total << "\n";
     };
   }
-  const ReplayResult r = ReplayLog(src, map, ro);
+  const ReplayResult r = o.mcap.file.empty()
+                             ? ReplayLog(src, map, ro)
+                             : WriteReplayMcap(o.mcap.file, src, map, ro, o.mcap.Export());
   const TrajectoryError& e = r.after_p16;
   const TrajectoryError& e16 = r.in_p16;
   if (o.json) {
@@ -105,6 +110,7 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
   c->add_flag("--skip-malformed", o->skip_malformed, "skip and count malformed log lines");
   c->add_flag("--json", o->json, "machine-readable output");
   c->add_flag("--quiet", o->quiet, "no progress on stderr");
+  AddMcapOptions(c, o->mcap);
   c->callback([o, &exit_code]() { exit_code = RunReplay(*o); });
 }
 

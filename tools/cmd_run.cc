@@ -14,9 +14,11 @@
 #include "scenarios/checked_run.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/junit_report.h"
+#include "scenarios/mcap/run_mcap.h"
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cli_mcap.h"
 #include "tools/cmd_run_seeds.h"
 
 namespace dsloc::cli {
@@ -27,6 +29,7 @@ struct RunCliOptions {
   std::optional<std::uint64_t> seed;
   std::string trace;
   std::string junit;
+  McapCliOptions mcap;
   bool json = false;
   bool no_status_switching = false;
   SeedsCliOptions seeds;  // --seeds, --jobs, --min-pass
@@ -89,7 +92,8 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
     ro.on_update = [&trace](const LoopRecord& r) { trace << LoopRecordJson(r) << '\n'; };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = RunAndCheck(s, ro);
+  const RunResult r =
+      o.mcap.file.empty() ? RunAndCheck(s, ro) : WriteRunMcap(o.mcap.file, s, ro, o.mcap.Export());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
   Outcome out;
@@ -150,8 +154,10 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.seeds_given && (o.jobs_given || o.min_pass_given)) {
     throw InputError(std::string(o.jobs_given ? "--jobs" : "--min-pass") + ": goes with --seeds");
   }
-  if (o.seeds_given && (o.seed || !o.trace.empty())) {
-    throw InputError(std::string(o.seed ? "--seed" : "--trace") +
+  if (o.seeds_given && (o.seed || !o.trace.empty() || !o.mcap.file.empty())) {
+    throw InputError(std::string(o.seed             ? "--seed"
+                                 : !o.trace.empty() ? "--trace"
+                                                    : "--mcap") +
                      ": not with --seeds (run one seed with --seed N)");
   }
   const std::vector<std::string> files = o.scenarios.empty() ? PaperSuite() : o.scenarios;
@@ -169,6 +175,9 @@ int RunCommand(const RunCliOptions& o) {
   }
   if (!o.trace.empty() && files.size() != 1) {
     throw InputError("--trace: give exactly one scenario");
+  }
+  if (!o.mcap.file.empty() && files.size() != 1) {
+    throw InputError("--mcap: give exactly one scenario");
   }
   // Load everything first: bad input anywhere fails before anything runs.
   for (const auto& f : files) LoadRunScenario(f);
@@ -218,6 +227,7 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", o->seed, "Override the scenario's seed");
   sub->add_option("--trace", o->trace, "Write a JSONL trace, one line per localizer update");
   sub->add_flag("--json", o->json, "Print the result as JSON");
+  AddMcapOptions(sub, o->mcap);
   CLI::Option* junit = sub->add_option(
       "--junit", o->junit,
       "Write a JUnit XML report: a testsuite per scenario and seed, a testcase per expectation");

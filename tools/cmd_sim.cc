@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include "core/io/input_error.h"
+#include "scenarios/mcap/run_mcap.h"
 #include "scenarios/sim_run.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cli_mcap.h"
 
 namespace dsloc::cli {
 namespace {
@@ -21,6 +23,7 @@ struct SimOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   std::string trace;
+  McapCliOptions mcap;
   bool json = false;
 };
 
@@ -37,7 +40,8 @@ int RunSimCommand(const SimOptions& o) {
   TraceSink sink = nullptr;
   if (!o.trace.empty()) sink = [&trace](const std::string& line) { trace << line << '\n'; };
   const auto t0 = std::chrono::steady_clock::now();
-  const SimRunSummary r = RunSim(s, sink);
+  const SimRunSummary r =
+      o.mcap.file.empty() ? RunSim(s, sink) : WriteSimMcap(o.mcap.file, s, sink, o.mcap.Export());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
   const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
@@ -72,6 +76,7 @@ int RunSimCommand(const SimOptions& o) {
               << "wall time     " << Fixed(wall, 3) << " s (" << Fixed(rtf, 0) << "x real time)\n"
               << "trace hash    " << HexDigest(r.trace_hash) << "\n";
     if (!o.trace.empty()) std::cout << "trace         " << o.trace << "\n";
+    if (!o.mcap.file.empty()) std::cout << "mcap          " << o.mcap.file << "\n";
   }
   return kExitOk;
 }
@@ -87,6 +92,7 @@ void AddSimCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
   sub->add_option("--trace", opts->trace, "Write a JSONL trace (one line per scan)");
   sub->add_flag("--json", opts->json, "Print the summary as one JSON object");
+  AddMcapOptions(sub, opts->mcap);
   sub->callback([opts, &exit_code] { exit_code = RunSimCommand(*opts); });
 }
 

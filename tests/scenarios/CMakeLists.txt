@@ -64,3 +64,6 @@ add_subdirectory(render)
 # `rates`, part of the default test run.
 dsloc_add_test(dsloc_paper_rates_tests SOURCES paper_rates_test.cc LIBS dsloc_scenarios
                LABELS rates)
+
+# MCAP export of runs (scenarios/mcap/).
+dsloc_add_test(dsloc_scenario_mcap_tests SOURCES mcap/run_mcap_test.cc LIBS dsloc_scenario_mcap)
