@@ -38,3 +38,11 @@ add_dependencies(dsloc_cli_map_real_log_tests dsloc)
 dsloc_add_test(dsloc_golden_tests SOURCES golden_trace_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(dsloc_golden_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_golden_tests dsloc)
+
+# --mcap: byte-identical files and bad input (mcap_cli); the files read by the official
+# @mcap/core reader (mcap_check, exit 77: skipped without node or the packages).
+foreach(script IN ITEMS mcap_cli mcap_check)
+  add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_test.sh
+           $<TARGET_FILE:dsloc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${script})
+  set_tests_properties(${script} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
