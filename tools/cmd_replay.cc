@@ -46,6 +46,7 @@ std::string ErrorLine(const TrajectoryError& e) {
 }
 
 int RunReplay(const ReplayCliOptions& o) {
+  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {o.log, o.map, o.localization});
   ReplayOptions ro;  // bad parameters fail before the log is read
   ro.seed = o.seed;
   ro.features = o.features;

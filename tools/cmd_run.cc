@@ -179,6 +179,7 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.mcap.file.empty() && files.size() != 1) {
     throw InputError("--mcap: give exactly one scenario");
   }
+  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {files.front(), o.trace, o.junit});
   // Load everything first: bad input anywhere fails before anything runs.
   for (const auto& f : files) LoadRunScenario(f);
   bool all = true;

@@ -28,6 +28,7 @@ struct SimOptions {
 };
 
 int RunSimCommand(const SimOptions& o) {
+  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {o.scenario, o.trace});
   SimScenario s = LoadSimScenario(o.scenario);
   if (o.seed) s.config.seed = *o.seed;
   if (o.duration) {

@@ -36,5 +36,8 @@ check "--mcap with --seeds: exit 2" '[ $? -eq 2 ] && grep -q -- "--mcap: not wit
 check "--mcap-compression lz4: exit 2" '[ $? -eq 2 ]'
 "$dsloc" run "$work/short.yaml" --mcap "$work/no/such/dir/x.mcap" >/dev/null 2>"$work/err2"
 check "unwritable --mcap: exit 2 naming the file" '[ $? -eq 2 ] && grep -q "no/such/dir/x.mcap" "$work/err2"'
+cp "$work/short.yaml" "$work/keep.yaml"
+"$dsloc" sim "$work/keep.yaml" --mcap "$work/keep.yaml" >/dev/null 2>"$work/err3"
+check "--mcap onto the scenario: exit 2, scenario kept" '[ $? -eq 2 ] && cmp -s "$work/short.yaml" "$work/keep.yaml" && grep -q "is the input" "$work/err3"'
 check "no file left after the failures" '[ ! -e "$work/x.mcap" ] && [ -z "$(ls -A "$work" | grep tmp-dsloc)" ]'
 exit $fail

@@ -93,8 +93,8 @@ TEST_P(McapRoundTrip, SameCallsGiveTheSameBytes) {
 
 INSTANTIATE_TEST_SUITE_P(Compressions, McapRoundTrip,
                          ::testing::Values(Compression::kNone, Compression::kZstd),
-                         [](const auto& info) {
-                           return info.param == Compression::kZstd ? "zstd" : "none";
+                         [](const auto& param_info) {
+                           return param_info.param == Compression::kZstd ? "zstd" : "none";
                          });
 
 TEST(McapWriter, ZstdChunksAreSmallerThanUncompressedOnes) {
