@@ -14,11 +14,13 @@
 #include "scenarios/checked_run.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/junit_report.h"
+#include "scenarios/mcap/run_mcap.h"
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
 #include "tools/cmd_run_artifacts.h"
 #include "tools/cmd_run_determinism.h"
+#include "tools/cli_mcap.h"
 #include "tools/cmd_run_seeds.h"
 
 namespace dsloc::cli {
@@ -30,6 +32,7 @@ struct RunCliOptions {
   std::string trace;
   std::string junit;
   std::string artifacts;
+  McapCliOptions mcap;
   bool json = false;
   bool no_status_switching = false;
   bool check_determinism = false;
@@ -94,7 +97,8 @@ Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
     ro.on_update = [&trace](const LoopRecord& r) { trace << LoopRecordJson(r) << '\n'; };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = RunAndCheck(s, ro);
+  const RunResult r =
+      o.mcap.file.empty() ? RunAndCheck(s, ro) : WriteRunMcap(o.mcap.file, s, ro, o.mcap.Export());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trace.empty()) WriteFileAtomically(o.trace, trace.str());
   Outcome out;
@@ -160,8 +164,10 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.seeds_given && (o.jobs_given || o.min_pass_given)) {
     throw InputError(std::string(o.jobs_given ? "--jobs" : "--min-pass") + ": goes with --seeds");
   }
-  if (o.seeds_given && (o.seed || !o.trace.empty())) {
-    throw InputError(std::string(o.seed ? "--seed" : "--trace") +
+  if (o.seeds_given && (o.seed || !o.trace.empty() || !o.mcap.file.empty())) {
+    throw InputError(std::string(o.seed             ? "--seed"
+                                 : !o.trace.empty() ? "--trace"
+                                                    : "--mcap") +
                      ": not with --seeds (run one seed with --seed N)");
   }
   if (o.check_determinism &&
@@ -194,6 +200,10 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.trace.empty() && files.size() != 1) {
     throw InputError("--trace: give exactly one scenario");
   }
+  if (!o.mcap.file.empty() && files.size() != 1) {
+    throw InputError("--mcap: give exactly one scenario");
+  }
+  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {files.front(), o.trace, o.junit});
   // Load everything first: bad input anywhere fails before anything runs.
   for (const auto& f : files) LoadRunScenario(f);
   bool all = true;
@@ -242,12 +252,13 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", o->seed, "Override the scenario's seed");
   sub->add_option("--trace", o->trace, "Write a JSONL trace, one line per localizer update");
   sub->add_flag("--json", o->json, "Print the result as JSON");
+  AddMcapOptions(sub, o->mcap);
   CLI::Option* junit = sub->add_option(
       "--junit", o->junit,
       "Write a JUnit XML report: a testsuite per scenario and seed, a testcase per expectation");
   CLI::Option* artifacts = sub->add_option(
       "--artifacts", o->artifacts,
-      "For every failing run write DIR/<scenario>_seed<N>/: trace.jsonl, clip.mp4 (H.264, the 10 s "
+      "For every failing run write DIR/<scenario>_seed<N>/: trace.jsonl, run.mcap, clip.mp4 (H.264, the 10 s "
       "before the first failed check) and README.txt (the command reproducing it, the failed "
       "checks); passing runs write nothing");
   sub->add_flag("--no-status-switching", o->no_status_switching,

@@ -38,9 +38,7 @@ FailureArtifacts KeepFailedRun(const std::string& dir, const std::string& file,
   run.command = ReproduceCommand(file, seed, no_status_switching);
   std::cerr << "artifacts: " << scenario.name << " seed " << seed
             << " failed: running it again for its trace and clip\n";
-  ArtifactOptions options;
-  // The run's MCAP recording joins the folder through options.add_files.
-  return WriteFailureArtifacts(dir, run, options);
+  return WriteFailureArtifacts(dir, run);
 }
 
 std::string DescribeArtifacts(const FailureArtifacts& a) {

@@ -11,6 +11,7 @@
 
 #include "core/io/input_error.h"
 #include "scenarios/checked_run.h"
+#include "scenarios/mcap/run_mcap.h"
 #include "scenarios/render/render_closed_loop.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
@@ -69,7 +70,9 @@ std::string Readme(const ArtifactRun& run, const RunResult& r, const FirstFailur
     << " fps, " << frames << " frames: simulated time " << FormatFixed(a.clip_from_s) << " - "
     << FormatFixed(a.clip_to_s) << " s, the " << FormatFixed(o.clip_seconds, 0)
     << " s before the first failed check (" << r.checks[first.index].name << ", at "
-    << FormatFixed(first.time_s) << " s)\n";
+    << FormatFixed(first.time_s) << " s)\n"
+    << "  run.mcap     the whole run for Foxglove or Lichtblick (map, scans, poses, samples,\n"
+    << "               transforms, pedestrians, marking and measures, net firings)\n";
   return s.str();
 }
 
@@ -104,14 +107,26 @@ FailureArtifacts WriteFailureArtifacts(const std::string& dir, const ArtifactRun
   if (run.status_switching) scenario.localizer.status_switching = *run.status_switching;
   RunOptions ro;
   ro.seed = run.seed;
-  const RunResult r = RunAndCheck(scenario, ro);
+  const std::string name = ArtifactFolderName(run.scenario_path, run.seed);
+  // The run again, recorded as MCAP on the way (the recorder only observes: the same run).
+  const std::filesystem::path mcap =
+      std::filesystem::path(dir) / ("." + name + ".mcap-" + std::to_string(::getpid()));
+  RunResult r;
+  try {
+    r = WriteRunMcap(mcap.string(), scenario, ro);
+  } catch (...) {
+    std::filesystem::remove(mcap, ec);
+    throw;
+  }
   FailureArtifacts a;
   const std::optional<FirstFailure> first = FirstFailedCheck(r.checks, r.sim_seconds);
-  if (!first) return a;
+  if (!first) {
+    std::filesystem::remove(mcap, ec);
+    return a;
+  }
   a.first_failed = r.checks[first->index].name;
   a.clip_to_s = first->time_s;
   a.clip_from_s = std::max(0.0, first->time_s - o.clip_seconds);
-  const std::string name = ArtifactFolderName(run.scenario_path, run.seed);
   const std::filesystem::path target = std::filesystem::path(dir) / name;
   const std::filesystem::path temp =
       std::filesystem::path(dir) / ("." + name + ".partial-" + std::to_string(::getpid()));
@@ -121,6 +136,7 @@ FailureArtifacts WriteFailureArtifacts(const std::string& dir, const ArtifactRun
     std::string trace;
     for (const LoopRecord& rec : r.records) trace += LoopRecordJson(rec) + "\n";
     WriteText(temp / "trace.jsonl", trace);
+    std::filesystem::rename(mcap, temp / "run.mcap");
     // Frames of at least one frame period, so a failure at the very start still has a clip.
     const double to = std::max(a.clip_to_s, a.clip_from_s + 1.0 / o.fps);
     const std::int64_t frames =
@@ -133,7 +149,7 @@ FailureArtifacts WriteFailureArtifacts(const std::string& dir, const ArtifactRun
     a.files.push_back("README.txt");
     std::sort(a.files.begin(), a.files.end());
     for (const std::string& f : a.files) {
-      if (f != "trace.jsonl" && f != "clip.mp4" && f != "README.txt") {
+      if (f != "trace.jsonl" && f != "clip.mp4" && f != "run.mcap" && f != "README.txt") {
         readme +=
             "  " + f + "  (" + std::to_string(std::filesystem::file_size(temp / f)) + " bytes)\n";
       }
@@ -143,6 +159,7 @@ FailureArtifacts WriteFailureArtifacts(const std::string& dir, const ArtifactRun
     std::filesystem::rename(temp, target);
   } catch (...) {
     std::filesystem::remove_all(temp, ec);
+    std::filesystem::remove(mcap, ec);
     throw;
   }
   a.written = true;

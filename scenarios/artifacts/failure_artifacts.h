@@ -1,5 +1,5 @@
-// The folder of a failed run for CI: its trace, an H.264 clip of the window before the first
-// failed check and a README.txt with the command that reproduces it and the failed checks.
+// The folder of a failed run for CI: its trace, its MCAP recording, an H.264 clip of the window
+// before the first failed check and a README.txt with the reproducing command and failed checks.
 // Source: scenarios/README.md (`dsloc run --artifacts`); sim/render/README.md (the video).
 #pragma once
 
@@ -29,7 +29,7 @@ struct ArtifactOptions {
   double fps = 30.0;
   int width = 1280, height = 720;
   // Called last, with the folder being filled (not yet in place) and the run: more files of the
-  // run go here (the run's MCAP recording, run.mcap). Files it writes are listed in README.txt.
+  // run go here. Files it writes are listed in README.txt.
   std::function<void(const std::filesystem::path& folder, const ArtifactRun& run)> add_files;
 };
 
@@ -54,7 +54,7 @@ std::optional<FirstFailure> FirstFailedCheck(const std::vector<ExpectationResult
                                              double run_end);
 
 // Runs `run` again (deterministic: the same run), and when a check fails fills DIR/<name>/:
-// trace.jsonl (as `dsloc run --trace`), clip.mp4 (H.264, the clip_seconds before the first failed
+// trace.jsonl (as `dsloc run --trace`), run.mcap (as `dsloc run --mcap`), clip.mp4 (H.264, the clip_seconds before the first failed
 // check, cut at the start of the run), README.txt, and whatever add_files writes. The folder is
 // built under a temporary name and renamed into place (an older folder of the name is replaced).
 // Throws InputError when DIR cannot be written.

@@ -108,6 +108,7 @@ TEST(CliRunArtifacts, SeedsKeepOneFolderPerFailingSeed) {
     const fs::path folder = fs::path(dir) / ("artifacts_seeds_seed" + seed);
     EXPECT_TRUE(fs::exists(folder / "trace.jsonl")) << folder;
     EXPECT_TRUE(fs::exists(folder / "clip.mp4")) << folder;
+    EXPECT_TRUE(fs::exists(folder / "run.mcap")) << folder;
     EXPECT_THAT(Read(folder / "README.txt"),
                 HasSubstr("dsloc run " + scenario + " --seed " + seed + "\n"));
     EXPECT_THAT(r.out, HasSubstr("artifacts " + folder.string()));

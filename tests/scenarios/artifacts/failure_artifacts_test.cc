@@ -1,5 +1,5 @@
 // The folder of a failed run: the trace (one JSON object per update), an H.264 clip of the window
-// before the first failed check with the expected frame count, a README.txt with the command and
+// before the first failed check with the expected frame count, the run's MCAP, a README.txt with the command and
 // the failed check, files added by the hook; a passing run writes nothing. FirstFailedCheck picks
 // the earliest failure. Source: scenarios/artifacts/failure_artifacts.h.
 #include "scenarios/artifacts/failure_artifacts.h"
@@ -7,12 +7,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "core/io/mcap/reader.h"
 #include "tests/support/input_files.h"
 
 namespace dsloc {
@@ -85,7 +87,8 @@ TEST(FailureArtifacts, AFailedRunGetsTraceClipAndReadme) {
   ASSERT_TRUE(a.written);
   EXPECT_EQ(a.folder, dir + "/artifacts_final_seed5");
   EXPECT_EQ(a.files,
-            (std::vector<std::string>{"README.txt", "clip.mp4", "extra.txt", "trace.jsonl"}));
+            (std::vector<std::string>{"README.txt", "clip.mp4", "extra.txt", "run.mcap",
+                                      "trace.jsonl"}));
   EXPECT_THAT(a.first_failed, HasSubstr("final position error"));
   EXPECT_DOUBLE_EQ(a.clip_to_s, 2.0);
   EXPECT_DOUBLE_EQ(a.clip_from_s, 1.5);
@@ -97,6 +100,17 @@ TEST(FailureArtifacts, AFailedRunGetsTraceClipAndReadme) {
     EXPECT_TRUE(j.contains("marking"));
   }
   EXPECT_GT(rows, 5);
+
+  // The recording is of the same run: one status message per trace row.
+  const mcap::McapContents mcap = mcap::ReadMcapFile(a.folder + "/run.mcap");
+  std::uint16_t status = 0;
+  for (const auto& [id, channel] : mcap.channels) {
+    if (channel.topic == "/localizer/status") status = id;
+  }
+  ASSERT_NE(status, 0);
+  EXPECT_EQ(std::count_if(mcap.messages.begin(), mcap.messages.end(),
+                          [&](const mcap::Message& m) { return m.channel_id == status; }),
+            rows);
 
   cv::VideoCapture clip(a.folder + "/clip.mp4", cv::CAP_FFMPEG);
   ASSERT_TRUE(clip.isOpened());
