@@ -1,7 +1,7 @@
 // The folder of a failed run: the trace (one JSON object per update), an H.264 clip of the window
-// before the first failed check with the expected frame count, the run's MCAP, a README.txt with the command and
-// the failed check, files added by the hook; a passing run writes nothing. FirstFailedCheck picks
-// the earliest failure. Source: scenarios/artifacts/failure_artifacts.h.
+// before the first failed check with the expected frame count, the run's MCAP, a README.txt with
+// the command and the failed check, files added by the hook; a passing run writes nothing.
+// FirstFailedCheck picks the earliest failure. Source: scenarios/artifacts/failure_artifacts.h.
 #include "scenarios/artifacts/failure_artifacts.h"
 
 #include <gmock/gmock.h>
@@ -86,9 +86,8 @@ TEST(FailureArtifacts, AFailedRunGetsTraceClipAndReadme) {
   const FailureArtifacts a = WriteFailureArtifacts(dir, run, o);
   ASSERT_TRUE(a.written);
   EXPECT_EQ(a.folder, dir + "/artifacts_final_seed5");
-  EXPECT_EQ(a.files,
-            (std::vector<std::string>{"README.txt", "clip.mp4", "extra.txt", "run.mcap",
-                                      "trace.jsonl"}));
+  EXPECT_EQ(a.files, (std::vector<std::string>{"README.txt", "clip.mp4", "extra.txt", "run.mcap",
+                                               "trace.jsonl"}));
   EXPECT_THAT(a.first_failed, HasSubstr("final position error"));
   EXPECT_DOUBLE_EQ(a.clip_to_s, 2.0);
   EXPECT_DOUBLE_EQ(a.clip_from_s, 1.5);
