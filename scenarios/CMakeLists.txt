@@ -20,6 +20,7 @@ target_sources(dsloc_scenarios PRIVATE
   seed_runs.cc
   sim_run.cc
   sim_scenario.cc
+  yaml_patch.cc
 )
 target_include_directories(dsloc_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_scenarios PUBLIC dsloc_sim dsloc_core PRIVATE pugixml::pugixml dsloc_warnings)

@@ -116,12 +116,14 @@ LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerPara
   return s.localizer;
 }
 
-RunScenario LoadRunScenario(const std::string& path) {
-  YamlMap m = YamlMap::LoadFile(path);
+RunScenario LoadRunScenario(const std::string& path) { return LoadRunScenario(path, {}); }
+
+RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch) {
+  YamlMap m = LoadPatchedYaml(path, patch.scenario);
   RunScenario s;
   s.name = std::filesystem::path(path).stem().string();
   s.scripted_motion = m.Has("motion");
-  s.sim = ReadSimSection(m);
+  s.sim = ReadSimSection(m, patch.robot);
   const RobotDescription& robot = s.sim.config.robot;
   if (robot.lasers.empty()) throw InputError(s.sim.robot_file + ": the robot needs a laser");
   s.localizer.laser_in_base = robot.lasers.front().pose;

@@ -9,6 +9,7 @@
 #include "core/localizer/localizer_params.h"
 #include "scenarios/expectations.h"
 #include "scenarios/sim_scenario.h"
+#include "scenarios/yaml_patch.h"
 
 namespace dsloc {
 
@@ -41,6 +42,13 @@ struct RunScenario {
 };
 
 RunScenario LoadRunScenario(const std::string& path);
+// Values written into the scenario file and into its robot file before they are read (a sweep's
+// scenario parameters): the loader's rules and messages apply to them as to the files' own.
+struct ScenarioPatch {
+  YamlPatch scenario;
+  YamlPatch robot;
+};
+RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch);
 
 // A file holding only a `localization:` block's keys (scenarios/README.md), e.g. for
 // `dsloc replay --localization`: the localizer parameters over `defaults` for a robot with

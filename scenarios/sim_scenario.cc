@@ -151,13 +151,14 @@ CrowdSpec ReadCrowd(YamlMap m) {
   return spec;
 }
 
-SimScenario ReadSimSection(YamlMap& m) {
+SimScenario ReadSimSection(YamlMap& m, const YamlPatch& robot_patch) {
   SimScenario s;
   s.file = m.file();
   s.world_file = ResolveBeside(m.file(), m.String("world"));
   s.robot_file = ResolveBeside(m.file(), m.String("robot"));
   s.config.world = LoadWorld(s.world_file);
-  s.config.robot = LoadRobot(s.robot_file);
+  YamlMap robot = LoadPatchedYaml(s.robot_file, robot_patch);
+  s.config.robot = ReadRobot(robot);
   if (!s.config.world.bitmap_yaml.empty()) {
     s.config.bitmap = LoadMapServerMap(s.config.world.bitmap_yaml);
   }

@@ -7,6 +7,7 @@
 
 #include "core/io/yaml_map.h"
 #include "scenarios/motion_script.h"
+#include "scenarios/yaml_patch.h"
 #include "sim/simulation.h"
 
 namespace dsloc {
@@ -20,8 +21,9 @@ struct SimScenario {
   double duration = 10.0;  // s
 };
 
-// Reads the simulation keys of a scenario mapping (the caller calls Finish afterwards).
-SimScenario ReadSimSection(YamlMap& m);
+// Reads the simulation keys of a scenario mapping (the caller calls Finish afterwards);
+// `robot_patch` is written into the robot file before it is read.
+SimScenario ReadSimSection(YamlMap& m, const YamlPatch& robot_patch = {});
 // A file holding only the simulation keys (dsloc sim).
 SimScenario LoadSimScenario(const std::string& path);
 CrowdSpec ReadCrowd(YamlMap m);

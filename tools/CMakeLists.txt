@@ -11,9 +11,19 @@ target_sources(dsloc PRIVATE
   cmd_run_seeds.cc
   cmd_sim.cc
   cmd_sweep.cc
+  cmd_sweep_refine.cc
+  cmd_sweep_report.cc
   main.cc
 )
-target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(dsloc PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The commit the program was built from (dsloc sweep keeps it in its stores), refreshed every build.
+add_custom_target(dsloc_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/dsloc_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/dsloc_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/dsloc_commit.h
+  COMMENT "dsloc commit")
+add_dependencies(dsloc dsloc_commit_header)
 target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_render dsloc_sweep
                       CLI11::CLI11 opencv_core opencv_imgcodecs dsloc_warnings)

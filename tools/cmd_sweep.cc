@@ -1,4 +1,5 @@
-// `dsloc sweep`: plan, run (N workers, shard i/K, resumable), merge, report, rows.
+// `dsloc sweep`: plan, run (N workers, shard i/K, resumable), merge, rows; report, job and refine
+// live beside it (cmd_sweep_report.cc, cmd_sweep_refine.cc).
 // Source: dsloc CLI conventions (exit 0 ok, 1 failed, 2 bad input); scenarios/sweeps/README.md.
 #include "tools/cmd_sweep.h"
 
@@ -7,35 +8,26 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "core/io/input_error.h"
+#include "dsloc_commit.h"
 #include "scenarios/run_scenario.h"
 #include "scenarios/sweep/sweep_merge.h"
-#include "scenarios/sweep/sweep_plot.h"
-#include "scenarios/sweep/sweep_report.h"
 #include "scenarios/sweep/sweep_runner.h"
 #include "scenarios/sweep/sweep_spec.h"
 #include "scenarios/sweep/sweep_store.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cmd_sweep_parts.h"
 
 namespace dsloc::cli {
 namespace {
-
-struct SweepCliOptions {
-  std::string spec;
-  std::string out;
-  std::string shard;
-  int jobs = 1;
-  bool json = false;
-  bool quiet = false;
-  std::vector<std::string> inputs;
-  std::string csv, plot, metric;
-};
 
 struct Shard {
   int index = 0, count = 1;
@@ -79,7 +71,8 @@ void PrintProgress(int done, int total, double elapsed, bool tty) {
   std::cerr << (tty ? "\r" : "") << buf << (tty ? "" : "\n") << std::flush;
 }
 
-// Progress with ETA on stderr: rewritten in place on a terminal, else a line at most every second.
+}  // namespace
+
 SweepProgress StderrProgress() {
   struct State {
     bool tty = isatty(2) != 0;
@@ -111,8 +104,37 @@ SweepMeta MetaOf(const SweepSpec& spec, std::size_t jobs) {
   m.parameters = spec.parameters;
   m.metrics = spec.metrics;
   m.jobs = static_cast<std::int64_t>(jobs);
+  std::ifstream in(spec.file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  m.spec_text = text.str();
+  m.commit = kDslocCommit;
   return m;
 }
+
+bool RunPending(const SweepSpec& spec, const std::vector<RunScenario>& bases,
+                const std::vector<SweepJob>& pending, const SweepCliOptions& o) {
+  const SweepRunStats st =
+      RunSweepWorkers(spec, bases, pending, o.out, o.jobs, o.quiet ? nullptr : StderrProgress());
+  if (!o.quiet && st.finished > 0) {
+    const double per_job = st.job_seconds / st.finished;
+    const double throughput = st.finished / st.wall_seconds;
+    const int w = std::min<int>(o.jobs, static_cast<int>(pending.size()));
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "sweep: %d jobs in %.2f s: %.3f jobs/s on %d worker(s); mean job %.3f s; "
+                  "overhead beyond the jobs %.4f s per job\n",
+                  st.finished, st.wall_seconds, throughput, w, per_job,
+                  (st.wall_seconds * w - st.job_seconds) / st.finished);
+    std::cerr << buf;
+  }
+  if (st.failed) {
+    std::cerr << "dsloc sweep: a worker failed; finished rows are kept, run again to resume\n";
+  }
+  return !st.failed;
+}
+
+namespace {
 
 int Plan(const SweepCliOptions& o) {
   const SweepSpec spec = LoadSweepSpec(o.spec);
@@ -124,7 +146,7 @@ int Plan(const SweepCliOptions& o) {
       Json job;
       job["id"] = j.id;
       job["scenario"] = spec.scenarios[static_cast<std::size_t>(j.scenario)];
-      job["overrides"] = PointToJson(j.point);
+      job["overrides"] = PointToJson(spec.points[static_cast<std::size_t>(j.point)]);
       job["seed"] = j.seed;
       list.push_back(std::move(job));
     }
@@ -139,7 +161,8 @@ int Plan(const SweepCliOptions& o) {
             << jobs.size() << " jobs" << (o.shard.empty() ? "" : " in shard " + o.shard) << "\n";
   for (const auto& j : jobs) {
     std::cout << j.id << "\t" << spec.scenarios[static_cast<std::size_t>(j.scenario)] << "\tseed "
-              << j.seed << "\t" << FormatPoint(j.point) << "\n";
+              << j.seed << "\t" << FormatPoint(spec.points[static_cast<std::size_t>(j.point)])
+              << "\n";
   }
   return kExitOk;
 }
@@ -169,25 +192,7 @@ int Run(const SweepCliOptions& o) {
               << jobs.size() - pending.size() << " already in " << o.out << ", running "
               << pending.size() << " on " << o.jobs << " worker(s)\n";
   }
-  const SweepRunStats st =
-      RunSweepWorkers(spec, bases, pending, o.out, o.jobs, o.quiet ? nullptr : StderrProgress());
-  if (!o.quiet && st.finished > 0) {
-    const double per_job = st.job_seconds / st.finished;
-    const double throughput = st.finished / st.wall_seconds;
-    const int w = std::min<int>(o.jobs, static_cast<int>(pending.size()));
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "sweep: %d jobs in %.2f s: %.3f jobs/s on %d worker(s); mean job %.3f s; "
-                  "overhead beyond the jobs %.4f s per job\n",
-                  st.finished, st.wall_seconds, throughput, w, per_job,
-                  (st.wall_seconds * w - st.job_seconds) / st.finished);
-    std::cerr << buf;
-  }
-  if (st.failed) {
-    std::cerr << "dsloc sweep: a worker failed; finished rows are kept, run again to resume\n";
-    return kExitFailed;
-  }
-  return kExitOk;
+  return RunPending(spec, bases, pending, o) ? kExitOk : kExitFailed;
 }
 
 int Merge(const SweepCliOptions& o) {
@@ -197,32 +202,8 @@ int Merge(const SweepCliOptions& o) {
   return kExitOk;
 }
 
-int Report(const SweepCliOptions& o) {
-  const SweepStore s = SweepStore::Open(o.spec, false);
-  const auto meta = s.Meta();
-  if (!meta) throw InputError(o.spec + ": empty results store (no sweep)");
-  const std::string metric = o.metric.empty() ? DefaultErrorMetric(*meta) : o.metric;
-  if (!o.metric.empty() &&
-      std::find(meta->metrics.begin(), meta->metrics.end(), metric) == meta->metrics.end()) {
-    throw InputError("--metric " + metric + ": not kept by this sweep");
-  }
-  if (!o.plot.empty() && std::filesystem::path(o.plot).extension() != ".png") {
-    throw InputError("--plot " + o.plot + ": expected a .png file");
-  }
-  const auto rows = s.Rows();
-  const auto groups = SummarizeSweep(*meta, rows);
-  std::cout << SweepReportTable(*meta, groups);
-  std::cout << "\n" << rows.size() << " of " << meta->jobs << " jobs finished\n";
-  if (!o.csv.empty()) WriteFileAtomically(o.csv, SweepReportCsv(*meta, groups));
-  if (!o.plot.empty()) {
-    if (groups.empty()) throw InputError(o.spec + ": no finished jobs to plot");
-    WriteFileAtomically(o.plot, SweepPlotPng(*meta, groups, metric));
-  }
-  return kExitOk;
-}
-
 int Rows(const SweepCliOptions& o) {
-  const SweepStore s = SweepStore::Open(o.spec, false);
+  const SweepStore s = SweepStore::OpenReadOnly(o.spec);
   const auto meta = s.Meta();
   if (!meta) throw InputError(o.spec + ": empty results store (no sweep)");
   std::cout << "# spec " << meta->spec_hash << "\tjob\tscenario\tseed\tparams\tpass\ttrace";
@@ -256,13 +237,8 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   merge->add_option("inputs", o->inputs, "Shard stores")->required();
   merge->add_option("-o,--out", o->out, "Merged store")->required();
   merge->callback([o, &exit_code] { exit_code = Merge(*o); });
-  CLI::App* report =
-      sweep->add_subcommand("report", "Success rate and metric quantiles per parameter value");
-  report->add_option("store", o->spec, "Results store")->required();
-  report->add_option("--csv", o->csv, "Write the summary as CSV");
-  report->add_option("--plot", o->plot, "Write plots as PNG");
-  report->add_option("--metric", o->metric, "Error metric of the plot (default max_error_m)");
-  report->callback([o, &exit_code] { exit_code = Report(*o); });
+  AddSweepReportCommands(sweep, o, exit_code);
+  AddSweepRefineCommand(sweep, o, exit_code);
   CLI::App* rows =
       sweep->add_subcommand("rows", "Print every row but its wall time (compare stores with diff)");
   rows->add_option("store", o->spec, "Results store")->required();

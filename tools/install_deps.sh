@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev
   libsqlite3-dev parallel
   nlohmann-json3-dev graphviz
+  gnuplot-nox
 )
 
 missing=()

@@ -10,20 +10,16 @@
 #include "scenarios/sweep/sweep_overrides.h"
 
 namespace dsloc {
-RunScenario JobScenario(const RunScenario& base, const SweepJob& job) {
-  RunScenario s = base;
-  for (const auto& [name, value] : job.point) {
-    OverrideResult r = ApplyOverride(std::move(s), name, value);
-    if (!r.error.empty()) throw std::invalid_argument(name + ": " + r.error);
-    s = std::move(r.scenario);
-  }
-  return s;
+RunScenario JobScenario(const RunScenario& base, const SweepPoint& point) {
+  OverrideResult r = ApplyPoint(base, point);
+  if (!r.error.empty()) throw std::invalid_argument(FormatPoint(point) + ": " + r.error);
+  return std::move(r.scenario);
 }
 
-SweepJobResult RunSweepJob(const RunScenario& base, const SweepJob& job) {
+SweepJobResult RunSweepJob(const RunScenario& base, const SweepPoint& point, std::uint64_t seed) {
   RunOptions options;
-  options.seed = job.seed;
-  const RunResult run = RunAndCheck(JobScenario(base, job), options);
+  options.seed = seed;
+  const RunResult run = RunAndCheck(JobScenario(base, point), options);
   SweepJobResult out;
   out.checks = run.checks;
   out.pass = AllPassed(run.checks);

@@ -20,8 +20,8 @@ struct SweepJobResult {
 };
 
 // The scenario a job runs (overrides applied; they were validated by LoadSweepSpec).
-RunScenario JobScenario(const RunScenario& base, const SweepJob& job);
+RunScenario JobScenario(const RunScenario& base, const SweepPoint& point);
 // Owns all of its state: safe to call from several threads or processes at once.
-SweepJobResult RunSweepJob(const RunScenario& base, const SweepJob& job);
+SweepJobResult RunSweepJob(const RunScenario& base, const SweepPoint& point, std::uint64_t seed);
 
 }  // namespace dsloc

@@ -16,7 +16,18 @@ SweepMergeResult MergeSweepStores(const std::vector<std::string>& inputs, const 
   if (inputs.empty()) throw InputError("merge: give at least one input store");
   std::optional<SweepMeta> meta;
   std::map<std::int64_t, std::pair<std::string, SweepRow>> rows;  // by job id: (source, row)
+  std::map<std::int64_t, ExtraJob> extra;                         // refinement's jobs by id
   auto add = [&](const std::string& source, const SweepStore& s) {
+    for (const ExtraJob& j : s.ExtraJobs()) {
+      const auto it = extra.find(j.id);
+      if (it == extra.end()) {
+        extra.emplace(j.id, j);
+      } else if (it->second.scenario != j.scenario || it->second.point != j.point ||
+                 it->second.seed != j.seed) {
+        throw InputError(source + ": refinement job " + std::to_string(j.id) +
+                         " differs from another input's");
+      }
+    }
     for (const auto& r : s.Rows()) {
       const auto it = rows.find(r.job_id);
       if (it == rows.end()) {
@@ -28,7 +39,7 @@ SweepMergeResult MergeSweepStores(const std::vector<std::string>& inputs, const 
     }
   };
   for (const auto& in : inputs) {
-    const SweepStore s = SweepStore::Open(in, false);
+    const SweepStore s = SweepStore::OpenReadOnly(in);
     const auto m = s.Meta();
     if (!m) throw InputError(in + ": empty results store (no sweep)");
     if (meta && meta->spec_hash != m->spec_hash) {
@@ -36,11 +47,11 @@ SweepMergeResult MergeSweepStores(const std::vector<std::string>& inputs, const 
                        ") differs from " + inputs.front() + "'s " + meta->spec_hash + " (" +
                        meta->spec_file + "): refusing to merge different sweeps");
     }
-    meta = m;
+    if (!meta || (meta->spec_text.empty() && !m->spec_text.empty())) meta = m;
     add(in, s);
   }
   if (std::filesystem::exists(out)) {
-    const SweepStore existing = SweepStore::Open(out, false);
+    const SweepStore existing = SweepStore::OpenReadOnly(out);
     const auto m = existing.Meta();
     if (m && m->spec_hash != meta->spec_hash) {
       throw InputError(out + ": holds another sweep (spec hash " + m->spec_hash + ")");
@@ -52,6 +63,9 @@ SweepMergeResult MergeSweepStores(const std::vector<std::string>& inputs, const 
   std::vector<SweepRow> all;
   for (const auto& [id, v] : rows) all.push_back(v.second);
   SweepMergeResult result;
+  std::vector<ExtraJob> extras;
+  for (const auto& kv : extra) extras.push_back(kv.second);
+  if (!extras.empty()) store.AddExtraJobs(extras);
   result.added = store.InsertAll(all);
   result.rows = all.size();
   result.jobs = meta->jobs;

@@ -16,6 +16,8 @@ const std::vector<std::string>& SweepMetricNames() {
       "min_reliability_percent",
       "skipped_update_percent",
       "sim_seconds",
+      "wrong_published_scans",
+      "first_correct_p16_s",
   };
   return names;
 }
@@ -29,7 +31,9 @@ std::vector<std::optional<double>> ComputeSweepMetrics(const RunResult& r) {
           m.max_corruption_percent,
           m.min_reliability_percent,
           m.skipped_update_percent,
-          m.sim_seconds};
+          m.sim_seconds,
+          static_cast<double>(m.published.wrong_published_scans),
+          m.published.first_correct_s};
 }
 
 }  // namespace dsloc

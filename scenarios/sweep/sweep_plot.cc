@@ -1,58 +1,218 @@
-// Draws the sweep report plot with OpenCV.
-// Source: OpenCV 4 imgproc drawing functions and imgcodecs (cv::imencode).
+// Generates the gnuplot script and data of a sweep report and runs gnuplot on them.
+// Source: gnuplot 5.4 manual (boxxyerror with lc palette, filledcurves, labels, multiplot,
+// pngcairo and svg terminals); Wilson (1927) intervals from sweep_cells.h.
 #include "scenarios/sweep/sweep_plot.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <stdexcept>
+#include <filesystem>
+#include <map>
+
+#include "core/io/atomic_file.h"
+#include "core/io/input_error.h"
+#include "core/localizer/localizer_keys.h"
+#include "scenarios/sweep/gnuplot_run.h"
 
 namespace dsloc {
 namespace {
 
-constexpr int kPanelW = 520, kPanelH = 300, kLeft = 70, kRight = 20, kTop = 36, kBottom = 48;
+constexpr int kPanelW = 560, kPanelH = 440, kLinePanelH = 340;
 
-const cv::Scalar kColors[] = {{200, 90, 30},  {40, 40, 210},  {40, 160, 40},
-                              {160, 40, 160}, {20, 140, 200}, {90, 90, 90}};
-
-std::string Short(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
 
-struct Axes {
-  cv::Rect box;
-  double x0, x1, y0, y1;
-  cv::Point At(double x, double y) const {
-    const double fx = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
-    const double fy = y1 > y0 ? (y - y0) / (y1 - y0) : 0.5;
-    return {box.x + static_cast<int>(fx * box.width),
-            box.y + box.height - static_cast<int>(fy * box.height)};
+// A gnuplot double-quoted string.
+std::string Quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
   }
-};
-
-void Text(cv::Mat& img, const std::string& s, cv::Point p, double scale = 0.42) {
-  cv::putText(img, s, p, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 1, cv::LINE_AA);
+  return q + "\"";
 }
 
-void Frame(cv::Mat& img, const Axes& a, const std::string& title, const std::string& xlabel,
-           const std::vector<double>& xs) {
-  cv::rectangle(img, a.box, {0, 0, 0}, 1);
-  Text(img, title, {a.box.x, a.box.y - 10}, 0.5);
-  Text(img, xlabel, {a.box.x + a.box.width / 2 - 80, a.box.y + a.box.height + 38});
-  for (double x : xs) {
-    const cv::Point p = a.At(x, a.y0);
-    cv::line(img, p, p + cv::Point(0, 5), {0, 0, 0}, 1);
-    Text(img, Short(x), p + cv::Point(-10, 20), 0.38);
+std::vector<std::string> Scenarios(const std::vector<SweepCell>& cells) {
+  std::vector<std::string> out;
+  for (const auto& c : cells) {
+    if (out.empty() || out.back() != c.scenario) out.push_back(c.scenario);
   }
-  for (int i = 0; i <= 4; ++i) {
-    const double y = a.y0 + (a.y1 - a.y0) * i / 4.0;
-    const cv::Point p = a.At(a.x0, y);
-    cv::line(img, p, {a.box.x + a.box.width, p.y}, {225, 225, 225}, 1);
-    Text(img, Short(y), p + cv::Point(-55, 5), 0.38);
+  return out;
+}
+
+// The box of each value: halfway to its neighbours (a lone value gets +-0.5 of its size or 0.5).
+std::map<double, std::pair<double, double>> Boxes(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  std::map<double, std::pair<double, double>> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double lone = std::max(0.5, 0.1 * std::abs(v[i]));
+    const double left = i > 0 ? (v[i] - v[i - 1]) / 2 : (v.size() > 1 ? (v[1] - v[0]) / 2 : lone);
+    const double right =
+        i + 1 < v.size() ? (v[i + 1] - v[i]) / 2 : (v.size() > 1 ? (v[i] - v[i - 1]) / 2 : lone);
+    out[v[i]] = {v[i] - left, v[i] + right};
+  }
+  return out;
+}
+
+std::string Tics(const std::map<double, std::pair<double, double>>& boxes) {
+  std::string t;
+  const std::size_t every = boxes.size() > 12 ? (boxes.size() + 11) / 12 : 1;
+  std::size_t i = 0;
+  for (const auto& kv : boxes) {
+    if (i++ % every == 0) t += (t.empty() ? "" : ", ") + Num(kv.first);
+  }
+  return "(" + t + ")";
+}
+
+std::string Terminals(int w, int h, const std::string& title, const std::string& body, int rows,
+                      int cols) {
+  std::string s;
+  s += "do for [t = 1:2] {\n";
+  s += "  if (t == 1) { set terminal pngcairo noenhanced size " + std::to_string(w) + "," +
+       std::to_string(h) + " font \",9\"; set output png }\n";
+  s += "  if (t == 2) { set terminal svg noenhanced size " + std::to_string(w) + "," +
+       std::to_string(h) + " font \"sans,9\"; set output svg }\n";
+  s += "  set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title " +
+       Quoted(title) + "\n";
+  s += body;
+  s += "  unset multiplot\n  set output\n}\n";
+  return s;
+}
+
+void Heatmaps(const SweepMeta& meta, const std::vector<SweepCell>& cells, const std::string& metric,
+              PlotScript& out, std::string& body) {
+  const std::string& px = meta.parameters[0];
+  const std::string& py = meta.parameters[1];
+  const auto mit = std::find(meta.metrics.begin(), meta.metrics.end(), metric);
+  const std::size_t mk = static_cast<std::size_t>(mit - meta.metrics.begin());
+  const std::optional<double> dx = PaperDefault(px), dy = PaperDefault(py);
+  int block = 0;
+  for (const std::string& sc : Scenarios(cells)) {
+    std::vector<double> xs, ys;
+    for (const auto& c : cells) {
+      if (c.scenario != sc) continue;
+      xs.push_back(PointValue(c.point, px));
+      ys.push_back(PointValue(c.point, py));
+    }
+    const auto bx = Boxes(xs), by = Boxes(ys);
+    out.dat += "# " + sc + ": " + px + " " + py + " xlo xhi ylo yhi success_% lo_% hi_% jobs " +
+               metric + "_median\n";
+    for (const auto& c : cells) {
+      if (c.scenario != sc) continue;
+      const double x = PointValue(c.point, px), y = PointValue(c.point, py);
+      const MetricQuantiles* q = mit != meta.metrics.end() ? &c.metrics[mk] : nullptr;
+      out.dat += Num(x) + " " + Num(y) + " " + Num(bx.at(x).first) + " " + Num(bx.at(x).second) +
+                 " " + Num(by.at(y).first) + " " + Num(by.at(y).second) + " " +
+                 Num(100 * c.Rate()) + " " + Num(100 * c.ci.lo) + " " + Num(100 * c.ci.hi) + " " +
+                 std::to_string(c.jobs) + " " + (q && q->n ? Num(q->p50) : "NaN") + "\n";
+    }
+    out.dat += "\n\n";
+    const std::string range =
+        "  set xrange [" + Num(bx.begin()->second.first) + ":" + Num(bx.rbegin()->second.second) +
+        "]; set yrange [" + Num(by.begin()->second.first) + ":" + Num(by.rbegin()->second.second) +
+        "]\n  set xtics " + Tics(bx) + "; set ytics " + Tics(by) + "\n  set xlabel " + Quoted(px) +
+        "; set ylabel " + Quoted(py) + "\n";
+    std::string mark;
+    if (dx && dy) {
+      mark = "  set label 1 \"\" at " + Num(*dx) + "," + Num(*dy) +
+             " point pt 6 ps 6 lw 3 lc rgb \"black\" front\n";
+    }
+    const std::string idx = std::to_string(block++);
+    body += range + mark;
+    body += "  set palette defined (0 \"#d73027\", 50 \"#fee08b\", 100 \"#1a9850\")\n";
+    body += "  set cbrange [0:100]; set cblabel \"success %\"\n";
+    body += "  set title " +
+            Quoted(sc + ": success % [Wilson 95 %]" + (dx && dy ? ", circle: paper default" : "")) +
+            "\n";
+    body += "  plot dat index " + idx +
+            " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder lc palette notitle, \\\n"
+            "       dat index " +
+            idx +
+            " using 1:2:(sprintf(\"%.0f%%\\n[%.0f, %.0f]\", $7, $8, $9)) with labels "
+            "font \",8\" notitle\n";
+    if (mit != meta.metrics.end()) {
+      body += "  set palette defined (0 \"#ffffe5\", 1 \"#fec44f\", 2 \"#d95f0e\")\n";
+      body += "  set cbrange [*:*]; set cblabel " + Quoted(metric) + "\n";
+      body += "  set title " + Quoted(sc + ": " + metric + " (median)") + "\n";
+      body += "  plot dat index " + idx +
+              " using 1:2:3:4:5:6:11 with boxxyerror fs solid 1.0 noborder lc palette notitle, "
+              "\\\n       dat index " +
+              idx + " using 1:2:(sprintf(\"%.3g\", $11)) with labels font \",8\" notitle\n";
+    }
+    if (!mark.empty()) body += "  unset label 1\n";
+  }
+}
+
+void Lines(const SweepMeta& meta, const std::vector<SweepRow>& rows, const std::string& metric,
+           PlotScript& out, std::string& body, int& cols) {
+  const std::vector<SweepGroup> groups = SummarizeSweep(meta, rows);
+  std::vector<std::string> params, scenarios;
+  for (const auto& g : groups) {
+    if (std::find(params.begin(), params.end(), g.parameter) == params.end()) {
+      params.push_back(g.parameter);
+    }
+    if (std::find(scenarios.begin(), scenarios.end(), g.scenario) == scenarios.end()) {
+      scenarios.push_back(g.scenario);
+    }
+  }
+  cols = static_cast<int>(params.size());
+  const auto mit = std::find(meta.metrics.begin(), meta.metrics.end(), metric);
+  const std::size_t mk = static_cast<std::size_t>(mit - meta.metrics.begin());
+  std::map<std::pair<std::string, std::string>, int> block;  // (parameter, scenario) -> index
+  for (const auto& p : params) {
+    for (const auto& sc : scenarios) {
+      out.dat +=
+          "# " + sc + " by " + p + ": value success_% lo_% hi_% jobs " + metric + "_p50 p10 p90\n";
+      for (const auto& g : groups) {
+        if (g.parameter != p || g.scenario != sc) continue;
+        const Interval ci = Wilson95(g.passed, g.jobs);
+        const MetricQuantiles* q = mit != meta.metrics.end() ? &g.metrics[mk] : nullptr;
+        const bool has = q && q->n > 0;
+        out.dat += Num(g.value) + " " + Num(g.SuccessPercent()) + " " + Num(100 * ci.lo) + " " +
+                   Num(100 * ci.hi) + " " + std::to_string(g.jobs) + " " +
+                   (has ? Num(q->p50) + " " + Num(q->p10) + " " + Num(q->p90) : "NaN NaN NaN") +
+                   "\n";
+      }
+      out.dat += "\n\n";
+      const int next = static_cast<int>(block.size());
+      block[{p, sc}] = next;
+    }
+  }
+  for (int row = 0; row < (mit != meta.metrics.end() ? 2 : 1); ++row) {
+    for (const auto& p : params) {
+      const std::optional<double> d = PaperDefault(p);
+      body += "  set xlabel " + Quoted(p) + "; set xrange [*:*]; set xtics autofreq\n";
+      body += row == 0 ? "  set yrange [0:105]; set ylabel \"success %\"\n"
+                       : "  set yrange [0:*]; set ylabel " + Quoted(metric) + "\n";
+      body += "  set title " +
+              Quoted(row == 0 ? "success % with its Wilson 95 % band"
+                              : metric + ": median with its 10-90 % band") +
+              "\n";
+      if (d) {
+        body += "  set arrow 1 from " + Num(*d) + ", graph 0 to " + Num(*d) +
+                ", graph 1 nohead dt 2 lc rgb \"black\"\n";
+        body += "  set label 2 \"paper default\" at " + Num(*d) + ", graph 0.04 offset 0.5,0\n";
+      }
+      std::string plot;
+      int color = 1;
+      for (const auto& sc : scenarios) {
+        const std::string idx = std::to_string(block.at({p, sc}));
+        const std::string lc = " lc " + std::to_string(color++);
+        const std::string band = row == 0 ? "1:3:4" : "1:7:8";
+        const std::string mid = row == 0 ? "1:2" : "1:6";
+        plot += std::string(plot.empty() ? "  plot " : ", \\\n       ") + "dat index " + idx +
+                " using " + band + " with filledcurves fs transparent solid 0.2" + lc +
+                " notitle, \\\n       dat index " + idx + " using " + mid +
+                " with linespoints pt 7 lw 2" + lc + " title " + Quoted(sc);
+      }
+      body += plot + "\n";
+      if (d) body += "  unset arrow 1; unset label 2\n";
+    }
   }
 }
 
@@ -65,71 +225,83 @@ std::string DefaultErrorMetric(const SweepMeta& meta) {
   return meta.metrics.empty() ? "" : meta.metrics.front();
 }
 
-std::string SweepPlotPng(const SweepMeta& meta, const std::vector<SweepGroup>& groups,
-                         const std::string& error_metric) {
-  std::vector<std::string> params, scenarios;
-  for (const auto& g : groups) {
-    if (std::find(params.begin(), params.end(), g.parameter) == params.end()) {
-      params.push_back(g.parameter);
-    }
-    if (std::find(scenarios.begin(), scenarios.end(), g.scenario) == scenarios.end()) {
-      scenarios.push_back(g.scenario);
-    }
+std::optional<double> PaperDefault(const std::string& parameter) {
+  if (const LocalizerKey* k = FindLocalizerKey(parameter)) return KeyDefault(*k);
+  return std::nullopt;
+}
+
+PlotScript SweepPlotScript(const SweepMeta& meta, const std::vector<SweepRow>& rows,
+                           const std::string& metric, const std::string& stem) {
+  PlotScript out;
+  const std::vector<SweepCell> cells = SummarizeCells(meta, rows);
+  const bool has_metric =
+      std::find(meta.metrics.begin(), meta.metrics.end(), metric) != meta.metrics.end();
+  std::string body;
+  int w = 0, h = 0, r = 0, c = 0;
+  out.dat = "# dsloc sweep " + meta.spec_hash + " (" + meta.spec_file +
+            "): blocks for gnuplot's "
+            "index, two blank lines apart\n";
+  if (meta.parameters.size() == 2) {
+    Heatmaps(meta, cells, metric, out, body);
+    r = static_cast<int>(Scenarios(cells).size());
+    c = has_metric ? 2 : 1;
+    w = kPanelW * c;
+    h = kPanelH * r;
+  } else {
+    Lines(meta, rows, metric, out, body, c);
+    r = has_metric ? 2 : 1;
+    w = kPanelW * std::max(1, c);
+    h = kLinePanelH * r;
   }
-  const auto mit = std::find(meta.metrics.begin(), meta.metrics.end(), error_metric);
-  const bool has_error = mit != meta.metrics.end();
-  const std::size_t mk = static_cast<std::size_t>(mit - meta.metrics.begin());
-  const int rows = has_error ? 2 : 1;
-  const int legend = 22 * static_cast<int>(scenarios.size()) + 10;
-  cv::Mat img(kPanelH * rows + legend, kPanelW * std::max<int>(1, params.size()), CV_8UC3,
-              cv::Scalar(255, 255, 255));
-  for (std::size_t pi = 0; pi < params.size(); ++pi) {
-    std::vector<double> xs;
-    double ymax = 0.0;
-    for (const auto& g : groups) {
-      if (g.parameter != params[pi]) continue;
-      if (std::find(xs.begin(), xs.end(), g.value) == xs.end()) xs.push_back(g.value);
-      if (has_error && g.metrics[mk].n > 0) ymax = std::max(ymax, g.metrics[mk].p90);
-    }
-    std::sort(xs.begin(), xs.end());
-    const double margin = xs.size() > 1 ? 0.05 * (xs.back() - xs.front()) : 1.0;
-    const double x0 = xs.front() - margin, x1 = xs.back() + margin;
-    for (int row = 0; row < rows; ++row) {
-      const cv::Rect box(static_cast<int>(pi) * kPanelW + kLeft, row * kPanelH + kTop,
-                         kPanelW - kLeft - kRight, kPanelH - kTop - kBottom);
-      const Axes a{box, x0, x1, 0.0, row == 0 ? 100.0 : (ymax > 0 ? ymax * 1.1 : 1.0)};
-      Frame(img, a, row == 0 ? "success rate (%)" : error_metric + ": median, 10-90 %", params[pi],
-            xs);
-      for (std::size_t si = 0; si < scenarios.size(); ++si) {
-        const cv::Scalar color = kColors[si % std::size(kColors)];
-        std::vector<cv::Point> line;
-        for (const auto& g : groups) {
-          if (g.parameter != params[pi] || g.scenario != scenarios[si]) continue;
-          if (row == 0) {
-            line.push_back(a.At(g.value, g.SuccessPercent()));
-          } else if (g.metrics[mk].n > 0) {
-            const MetricQuantiles& q = g.metrics[mk];
-            const cv::Point lo = a.At(g.value, q.p10), hi = a.At(g.value, q.p90);
-            const cv::Point shift(static_cast<int>(si) * 4 - 4, 0);
-            cv::line(img, lo + shift, hi + shift, color, 1, cv::LINE_AA);
-            line.push_back(a.At(g.value, q.p50));
-          }
-        }
-        for (std::size_t k = 0; k < line.size(); ++k) {
-          if (k > 0) cv::line(img, line[k - 1], line[k], color, 2, cv::LINE_AA);
-          cv::circle(img, line[k], 4, color, cv::FILLED, cv::LINE_AA);
-        }
-      }
-    }
+  out.gp = "# dsloc sweep report plot of " + meta.spec_file + " (spec " + meta.spec_hash +
+           "). Restyle at will, then: gnuplot " + stem + ".gp (from this folder)\n";
+  out.gp += "if (!exists(\"dat\")) dat = " + Quoted(stem + ".dat") + "\n";
+  out.gp += "if (!exists(\"png\")) png = " + Quoted(stem + ".png") + "\n";
+  out.gp += "if (!exists(\"svg\")) svg = " + Quoted(stem + ".svg") + "\n";
+  out.gp += "set key outside bottom center horizontal\nset grid front lc rgb \"#dddddd\"\n";
+  out.gp += Terminals(w, h, "dsloc sweep " + meta.spec_file, body, std::max(1, r), std::max(1, c));
+  return out;
+}
+
+PlotFiles WriteSweepPlot(const std::string& png, const SweepMeta& meta,
+                         const std::vector<SweepRow>& rows, const std::string& metric) {
+  namespace fs = std::filesystem;
+  const fs::path target(png);
+  if (target.extension() != ".png") throw InputError("--plot " + png + ": expected a .png file");
+  const std::string stem = target.stem().string();
+  if (stem.find_first_of("\"\\\n") != std::string::npos) {
+    throw InputError("--plot " + png + ": a name without quotes, backslashes or newlines");
   }
-  for (std::size_t si = 0; si < scenarios.size(); ++si) {
-    const int y = kPanelH * rows + 18 + 22 * static_cast<int>(si);
-    cv::line(img, {kLeft, y - 4}, {kLeft + 30, y - 4}, kColors[si % std::size(kColors)], 2);
-    Text(img, scenarios[si], {kLeft + 40, y}, 0.45);
+  if (!GnuplotAvailable()) throw InputError(GnuplotMissingMessage());
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(dir)) throw InputError("--plot " + png + ": no folder " + dir.string());
+  PlotFiles files;
+  files.png = png;
+  files.svg = (dir / (stem + ".svg")).string();
+  files.gp = (dir / (stem + ".gp")).string();
+  files.dat = (dir / (stem + ".dat")).string();
+  const PlotScript script = SweepPlotScript(meta, rows, metric, stem);
+  const std::vector<std::pair<std::string, fs::path>> outs = {
+      {"png", files.png}, {"svg", files.svg}, {"gp", files.gp}, {"dat", files.dat}};
+  std::map<std::string, fs::path> temp;
+  for (const auto& [k, p] : outs) temp[k] = TempPathBeside(p);
+  auto clean = [&temp] {
+    std::error_code ec;
+    for (const auto& kv : temp) fs::remove(kv.second, ec);
+  };
+  try {
+    WriteFileAtomically(temp["dat"].string(), script.dat);
+    WriteFileAtomically(temp["gp"].string(), script.gp);
+    RunGnuplot(dir.string(), temp["gp"].filename().string(),
+               {{"dat", temp["dat"].filename().string()},
+                {"png", temp["png"].filename().string()},
+                {"svg", temp["svg"].filename().string()}});
+    for (const auto& [k, p] : outs) fs::rename(temp[k], p);
+  } catch (...) {
+    clean();
+    throw;
   }
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) throw std::runtime_error("PNG encoding failed");
-  return std::string(png.begin(), png.end());
+  return files;
 }
 
 }  // namespace dsloc

@@ -96,9 +96,16 @@ std::vector<SweepPoint> ReadSweepGrid(const std::string& file, const YAML::Node&
   std::vector<SweepPoint> points = {{}};
   for (const auto& kv : grid) {
     const std::string name = CheckName(file, kv.first, "grid");
+    const std::vector<double> axis = Axis(file, kv.second, name);
+    if (points.size() * axis.size() > kMaxSweepPoints) {
+      throw InputError(At(file, kv.first, "grid." + name) + ": the grid has " +
+                       std::to_string(points.size()) + " x " + std::to_string(axis.size()) +
+                       " points with this axis, more than the cap of " +
+                       std::to_string(kMaxSweepPoints));
+    }
     std::vector<SweepPoint> next;
     for (const SweepPoint& p : points) {
-      for (double v : Axis(file, kv.second, name)) {
+      for (double v : axis) {
         SweepPoint q = p;
         q.emplace_back(name, v);
         next.push_back(q);

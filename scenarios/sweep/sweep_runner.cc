@@ -36,7 +36,7 @@ SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResul
   row.job_id = job.id;
   row.scenario = spec.scenarios[static_cast<std::size_t>(job.scenario)];
   row.seed = job.seed;
-  row.params = job.point;
+  row.params = spec.points[static_cast<std::size_t>(job.point)];
   row.pass = r.pass;
   row.checks = r.checks;
   const auto& all = SweepMetricNames();
@@ -60,7 +60,9 @@ SweepRow MakeRow(const SweepSpec& spec, const SweepJob& job, const SweepJobResul
       if (i >= static_cast<int>(pending.size())) break;
       const SweepJob& job = pending[static_cast<std::size_t>(i)];
       const auto t0 = Clock::now();
-      const SweepJobResult r = RunSweepJob(bases[static_cast<std::size_t>(job.scenario)], job);
+      const SweepJobResult r =
+          RunSweepJob(bases[static_cast<std::size_t>(job.scenario)],
+                      spec.points[static_cast<std::size_t>(job.point)], job.seed);
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0);
       store.Insert(MakeRow(spec, job, r, static_cast<double>(ns.count()) * 1e-9));
       shared.job_ns.fetch_add(ns.count());

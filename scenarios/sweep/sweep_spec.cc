@@ -24,8 +24,6 @@
 namespace dsloc {
 namespace {
 
-constexpr std::size_t kMaxJobs = 10'000'000;
-
 std::string FileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
@@ -68,10 +66,21 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   SweepSpec spec;
   spec.file = path;
   spec.scenarios = m.Strings("scenarios", 1);
-  for (const auto& s : spec.scenarios) spec.scenario_paths.push_back(ResolveBeside(path, s));
+  for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
+    if (std::find(spec.scenarios.begin(), spec.scenarios.begin() + static_cast<long>(i),
+                  spec.scenarios[i]) != spec.scenarios.begin() + static_cast<long>(i)) {
+      throw InputError(m.Where("scenarios") + "[" + std::to_string(i) + "]: " + spec.scenarios[i] +
+                       " is listed twice (its jobs would repeat)");
+    }
+    spec.scenario_paths.push_back(ResolveBeside(path, spec.scenarios[i]));
+  }
   std::vector<SweepPoint> grid = {{}}, list = {{}};
   if (m.Has("grid")) {
     m.Map("grid");
+    if (root["grid"].size() == 0) {
+      m.Fail("grid",
+             "at least one parameter axis (leave grid out to run the scenarios as they are)");
+    }
     grid = ReadSweepGrid(path, root["grid"]);
   }
   if (m.Has("list")) {
@@ -94,6 +103,11 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     }
   }
   m.Finish();
+  if (grid.size() * list.size() > kMaxSweepPoints) {
+    throw InputError(m.Where("list") + ": grid x list gives " +
+                     std::to_string(grid.size() * list.size()) + " points, more than the cap of " +
+                     std::to_string(kMaxSweepPoints));
+  }
   for (const SweepPoint& l : list) {
     for (const SweepPoint& g : grid) {
       SweepPoint p = l;
@@ -115,22 +129,51 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   std::sort(spec.parameters.begin(), spec.parameters.end());
   spec.parameters.erase(std::unique(spec.parameters.begin(), spec.parameters.end()),
                         spec.parameters.end());
-  if (spec.scenarios.size() * spec.points.size() * spec.seeds.size() > kMaxJobs) {
-    throw InputError(path + ": more than " + std::to_string(kMaxJobs) + " jobs");
+  {
+    std::vector<std::size_t> order(spec.points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&spec](std::size_t a, std::size_t b) {
+      return spec.points[a] < spec.points[b] || (spec.points[a] == spec.points[b] && a < b);
+    });
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      if (spec.points[order[i]] == spec.points[order[i - 1]]) {
+        throw InputError(m.Where("list") + ": the point " + FormatPoint(spec.points[order[i]]) +
+                         " comes twice (points " + std::to_string(order[i - 1]) + " and " +
+                         std::to_string(order[i]) + "; its jobs would repeat)");
+      }
+    }
+  }
+  const double jobs = static_cast<double>(spec.scenarios.size()) *
+                      static_cast<double>(spec.points.size()) *
+                      static_cast<double>(spec.seeds.size());
+  if (jobs > static_cast<double>(kMaxSweepJobs)) {
+    throw InputError(path + ": " + FormatValue(jobs) + " jobs (scenarios x points x seeds), " +
+                     "more than the cap of " + std::to_string(kMaxSweepJobs) +
+                     "; split the spec into several");
   }
   Fnv1a h;
   h.AddString("dsloc-sweep-v1");
   for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
     const RunScenario base = LoadRunScenario(spec.scenario_paths[i]);
+    if (!YAML::LoadFile(spec.scenario_paths[i])["expect"]) {
+      throw InputError(m.Where("scenarios") + ": " + spec.scenarios[i] +
+                       " has no expect: block (a simulation-only scenario?): a job's success is "
+                       "every expectation holding");
+    }
+    std::map<std::string, OverrideResult> loaded;  // by the point's file parameters
     for (const SweepPoint& p : spec.points) {
-      RunScenario s = base;
-      for (const auto& [name, value] : p) {
-        OverrideResult r = ApplyOverride(std::move(s), name, value);
-        if (!r.error.empty()) {
-          throw InputError(m.Where(m.Has("grid") ? "grid" : "list") + "." + name + " = " +
-                           FormatValue(value) + " on " + spec.scenarios[i] + ": " + r.error);
-        }
-        s = std::move(r.scenario);
+      const SweepPoint rest = LoadedPart(p);
+      SweepPoint files;
+      for (const auto& kv : p) {
+        if (std::find(rest.begin(), rest.end(), kv) == rest.end()) files.push_back(kv);
+      }
+      auto it = loaded.find(PointJson(files));
+      if (it == loaded.end()) it = loaded.emplace(PointJson(files), ApplyPoint(base, files)).first;
+      std::string error = it->second.error;
+      if (error.empty()) error = CheckLoadedPart(it->second.scenario, rest);
+      if (!error.empty()) {
+        throw InputError(m.Where(m.Has("grid") ? "grid" : "list") + ": " + FormatPoint(p) + " on " +
+                         spec.scenarios[i] + ": " + error);
       }
     }
     h.AddString(spec.scenarios[i]);
@@ -151,7 +194,7 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec) {
         SweepJob j;
         j.id = static_cast<int>(jobs.size());
         j.scenario = static_cast<int>(s);
-        j.point = p;
+        j.point = static_cast<int>(&p - spec.points.data());
         j.seed = seed;
         jobs.push_back(j);
       }

@@ -29,9 +29,13 @@ struct SweepSpec {
 struct SweepJob {
   int id = 0;        // 0..n-1: scenario-major, then point, then seed
   int scenario = 0;  // index into SweepSpec::scenarios
-  SweepPoint point;
+  int point = 0;     // index into SweepSpec::points
   std::uint64_t seed = 0;
 };
+
+// Caps on what a spec may expand to (checked before anything of that size is allocated).
+inline constexpr std::size_t kMaxSweepJobs = 1'000'000;
+inline constexpr std::size_t kMaxSweepPoints = 100'000;
 
 // Reads and validates a sweep spec (unknown keys, bad values, overrides the scenario cannot take:
 // InputError with file:line:col and key). Loads every scenario once to check it.

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/io/input_error.h"
+#include "scenarios/sweep/sqlite_statement.h"
 
 namespace dsloc {
 namespace {
@@ -35,47 +36,6 @@ std::vector<std::string> Split(const std::string& s) {
 
 std::string Quote(const std::string& column) { return '"' + column + '"'; }
 
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK) {
-      throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db) + " in: " + sql);
-    }
-  }
-  ~Statement() { sqlite3_finalize(s_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  void Text(int i, const std::string& v) {
-    sqlite3_bind_text(s_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-  }
-  void Int(int i, std::int64_t v) { sqlite3_bind_int64(s_, i, v); }
-  void Real(int i, std::optional<double> v) {
-    if (v)
-      sqlite3_bind_double(s_, i, *v);
-    else
-      sqlite3_bind_null(s_, i);
-  }
-  bool Step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
-  }
-  std::string ColText(int i) const {
-    const auto* t = sqlite3_column_text(s_, i);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  std::int64_t ColInt(int i) const { return sqlite3_column_int64(s_, i); }
-  std::optional<double> ColReal(int i) const {
-    if (sqlite3_column_type(s_, i) == SQLITE_NULL) return std::nullopt;
-    return sqlite3_column_double(s_, i);
-  }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
-};
-
 std::string Num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -85,19 +45,51 @@ std::string Num(double v) {
 }  // namespace
 
 SweepStore SweepStore::Open(const std::string& path, bool create) {
-  if (!create && !std::filesystem::exists(path)) throw InputError(path + ": no such results store");
+  return OpenMode(path, create ? Mode::kCreate : Mode::kWrite);
+}
+
+SweepStore SweepStore::OpenReadOnly(const std::string& path) { return OpenMode(path, Mode::kRead); }
+
+SweepStore SweepStore::OpenMode(const std::string& path, Mode mode) {
+  if (mode != Mode::kCreate && !std::filesystem::exists(path)) {
+    throw InputError(path + ": no such results store");
+  }
+  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path)) {
+    throw InputError(path + ": not a regular file (a results store is an SQLite file)");
+  }
   sqlite3* db = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+  const int flags = mode == Mode::kRead     ? SQLITE_OPEN_READONLY
+                    : mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                                            : SQLITE_OPEN_READWRITE;
   if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     throw InputError(path + ": cannot open results store: " + msg);
   }
   SweepStore s(db, path);
-  sqlite3_busy_timeout(db, 600000);
+  // Readers give up on a lock at once (a clear message); writers wait for each other.
+  sqlite3_busy_timeout(db, mode == Mode::kRead ? 2000 : 600000);
   try {
-    s.Exec("PRAGMA journal_mode=WAL");
-    s.Exec("PRAGMA synchronous=NORMAL");
+    // Nothing is changed before the file is known to be empty or a sweep store.
+    int tables = 0, sweep = 0;
+    {
+      Statement q(db,
+                  "SELECT count(*), count(CASE WHEN name = 'sweep' THEN 1 END) FROM sqlite_master");
+      if (q.Step()) {
+        tables = static_cast<int>(q.ColInt(0));
+        sweep = static_cast<int>(q.ColInt(1));
+      }
+    }
+    if (tables > 0 && sweep == 0) {
+      throw InputError(path +
+                       ": not a dsloc sweep store (an SQLite database with other tables; "
+                       "left unchanged)");
+    }
+    if (mode != Mode::kRead) {
+      s.Exec("PRAGMA journal_mode=WAL");
+      s.Exec("PRAGMA synchronous=NORMAL");
+    }
+    if (sweep == 0) return s;
     Statement q(db, "SELECT spec_hash, spec_file, parameters, metrics, jobs FROM sweep");
     if (q.Step()) {
       SweepMeta m;
@@ -108,11 +100,16 @@ SweepStore SweepStore::Open(const std::string& path, bool create) {
       m.jobs = q.ColInt(4);
       s.meta_ = m;
     }
+    s.ReadInfo();
   } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
     const std::string what = e.what();
-    if (what.find("no such table") == std::string::npos) {
-      throw InputError(path + ": not a dsloc sweep store (" + what + ")");
+    if (what.find("locked") != std::string::npos || what.find("busy") != std::string::npos) {
+      throw InputError(path +
+                       ": the results store is locked by another process (a sweep still "
+                       "running on it, or an open sqlite3 session); try again when it is done");
     }
+    throw InputError(path + ": not a dsloc sweep store (" + what + ")");
   }
   return s;
 }
@@ -163,6 +160,7 @@ void SweepStore::Bind(const SweepMeta& meta) {
         "CREATE TABLE checks(spec_hash TEXT NOT NULL, job_id INTEGER NOT NULL, idx INTEGER NOT "
         "NULL, name TEXT NOT NULL, pass INTEGER NOT NULL, detail TEXT NOT NULL, "
         "UNIQUE(spec_hash, job_id, idx))");
+    CreateExtraTables();
     Statement ins(db_, "INSERT INTO sweep VALUES (?, ?, ?, ?, ?)");
     ins.Text(1, meta.spec_hash);
     ins.Text(2, meta.spec_file);
@@ -170,6 +168,7 @@ void SweepStore::Bind(const SweepMeta& meta) {
     ins.Text(4, Join(meta.metrics));
     ins.Int(5, meta.jobs);
     ins.Step();
+    WriteInfo(meta);
     Exec("COMMIT");
   } catch (...) {
     Exec("ROLLBACK");

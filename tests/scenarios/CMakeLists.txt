@@ -56,7 +56,7 @@ foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygo
 endforeach()
 
 # The sweep library (scenarios/sweep/).
-dsloc_add_test(dsloc_sweep_tests SOURCES sweep_spec_test.cc LIBS dsloc_sweep)
+dsloc_add_test(dsloc_sweep_tests SOURCES sweep_refine_test.cc sweep_spec_test.cc LIBS dsloc_sweep)
 
 add_subdirectory(render)
 

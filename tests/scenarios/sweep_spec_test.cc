@@ -36,8 +36,10 @@ TEST(SweepSpec, ExpandsScenarioMajorThenGridThenSeeds) {
   for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(jobs[i].id, static_cast<int>(i));
   EXPECT_EQ(jobs[0].seed, 1u);
   EXPECT_EQ(jobs[2].seed, 3u);
-  EXPECT_EQ(FormatPoint(jobs[3].point), "crowd.size=2 thresholds.corruption_percent=30");
-  EXPECT_EQ(PointJson(jobs[11].point), "{\"crowd.size\":2,\"thresholds.corruption_percent\":50}");
+  EXPECT_EQ(FormatPoint(spec.points[static_cast<std::size_t>(jobs[3].point)]),
+            "crowd.size=2 thresholds.corruption_percent=30");
+  EXPECT_EQ(PointJson(spec.points[static_cast<std::size_t>(jobs[11].point)]),
+            "{\"crowd.size\":2,\"thresholds.corruption_percent\":50}");
   // Shards partition the jobs.
   std::multiset<int> ids;
   for (int k = 0; k < 5; ++k) {
@@ -145,12 +147,87 @@ TEST(SweepOverrides, EveryLocalizationKeyOfTheTableIsOneWithItsRange) {
   const OverrideResult big = ApplyOverride(ApplyOverride(base, "samples.global", 100000).scenario,
                                            "spread_candidates", 21);
   EXPECT_EQ(big.error, "expected at most 2000000 poses per spread with samples.global = 100000");
-  // The non-localization overrides keep their own rules.
-  EXPECT_EQ(CheckOverrideValue("laser.noise_sd", -1), "a number >= 0");
-  EXPECT_EQ(CheckOverrideValue("odometry.slip_k", 0.01), "");
+  // File parameters are checked by the loader, on each scenario.
+  EXPECT_EQ(CheckOverrideValue("laser.noise_sd", -1), "");
+  EXPECT_EQ(CheckOverrideValue("laser.noise_sd", std::nan("")), "a finite number");
   EXPECT_EQ(CheckOverrideValue("crowd.size", 1.5), "an integer in [0, 10000]");
-  EXPECT_EQ(CheckOverrideValue("odometry.wheel_base_scale", 3), "a scale factor in [0.5, 2]");
   EXPECT_EQ(CheckOverrideValue("thresholds.bogus", 1), "a known parameter");
+}
+
+// Keys of the scenario and robot files go through the loader: its fields, rules and messages.
+TEST(SweepOverrides, FileParametersAreReadByTheScenarioLoader) {
+  const std::string dir = TestDir();
+  const RunScenario base = LoadRunScenario(testing_sweep::TinyScenario(dir));
+  auto with = [&](const SweepPoint& p) {
+    OverrideResult r = ApplyPoint(base, p);
+    EXPECT_EQ(r.error, "") << FormatPoint(p);
+    return r.scenario;
+  };
+  const RunScenario a = with({{"crowd.speed", 1.1},
+                              {"duration", 2.5},
+                              {"laser.dropout", 0.1},
+                              {"lost_after_updates", 7},
+                              {"odometry.slip_k", 0.02},
+                              {"robot.max_linear", 0.7}});
+  EXPECT_EQ(a.sim.duration, 2.5);
+  EXPECT_EQ(a.sim.config.robot.lasers.front().dropout, 0.1);
+  EXPECT_EQ(a.sim.config.robot.odometry.slip_k, 0.02);
+  EXPECT_EQ(a.sim.config.robot.limits.max_linear, 0.7);
+  ASSERT_EQ(a.sim.config.crowd.walkers.size(), 2u);
+  for (const auto& w : a.sim.config.crowd.walkers) EXPECT_EQ(w.speed, 1.1);
+  EXPECT_EQ(a.localizer.lost.lost_after_updates, 7);
+  // Everything else stays as the files say.
+  EXPECT_EQ(a.sim.config.robot.lasers.front().noise_sd,
+            base.sim.config.robot.lasers.front().noise_sd);
+  EXPECT_EQ(a.localizer.counts.global_samples, 200);
+  EXPECT_EQ(with({{"laser.noise_sd", 0.04}}).sim.config.robot.lasers.front().noise_sd, 0.04);
+  // The loader's rules and messages, naming the file, line and key.
+  const std::string duration = ApplyPoint(base, {{"duration", -1}}).error;
+  EXPECT_THAT(duration, HasSubstr("tiny.yaml:4:"));
+  EXPECT_THAT(duration, HasSubstr("duration: expected a finite number > 0, got '-1'"));
+  const std::string slip = ApplyPoint(base, {{"odometry.slip_k", 2}}).error;
+  EXPECT_THAT(slip, HasSubstr("jinny.yaml"));
+  EXPECT_THAT(slip, HasSubstr("odometry.slip_k: expected a number in [0, 1], got '2'"));
+  EXPECT_THAT(ApplyPoint(base, {{"laser.noise_sd", -0.5}}).error,
+              HasSubstr("noise_sd: expected a finite number >= 0"));
+  EXPECT_THAT(ApplyPoint(base, {{"crowd.speed", 9}}).error,
+              HasSubstr("speed: expected a number in [0.1, 3]"));
+  EXPECT_THAT(ApplyPoint(base, {{"odometry.placement_radius_scale", 1.1}}).error,
+              HasSubstr("applies to omni-drive robots only"));
+  // The file was read again, not edited.
+  EXPECT_EQ(LoadRunScenario(base.sim.file).sim.duration, 3.0);
+}
+
+TEST(SweepSpec, RejectsEmptyGridsRepeatedJobsAndScenariosWithoutExpectations) {
+  const std::string dir = TestDir();
+  TinySpec(dir);
+  Write(dir + "sim_only.yaml",
+        std::string("world: ") + DSLOC_SOURCE_DIR + "/sim/worlds/exhibition_hall.yaml\n" +
+            "robot: " + DSLOC_SOURCE_DIR + "/robots/jinny.yaml\nstart: [5.0, 18.0, 90]\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"scenarios: [tiny.yaml]\ngrid: {}\nseeds: [1]\n", "grid: expected at least one"},
+      {"scenarios: [tiny.yaml, tiny.yaml]\nseeds: [1]\n", "tiny.yaml is listed twice"},
+      {"scenarios: [tiny.yaml]\nlist: [{duration: 2}, {duration: 2}]\nseeds: [1]\n",
+       "the point duration=2 comes twice"},
+      {"scenarios: [sim_only.yaml]\nseeds: [1]\n", "has no expect: block"},
+      {"scenarios: [tiny.yaml]\ngrid: {duration: [1, 2]}\nseeds: {from: 1, count: 100000}\n"
+       "list: [{samples.local: 10}, {samples.local: 11}, {samples.local: 12},"
+       " {samples.local: 13}, {samples.local: 14}, {samples.local: 15}]\n",
+       "1200000 jobs (scenarios x points x seeds), more than the cap of 1000000"},
+      {"scenarios: [tiny.yaml]\ngrid:\n  samples.local: {from: 10, to: 60009, step: 1}\n"
+       "  samples.global: [10, 20]\nseeds: [1]\n",
+       "more than the cap of 100000"},
+      {"scenarios: [tiny.yaml]\ngrid: {odometry.slip_k: [0.1, 5]}\nseeds: [1]\n",
+       "odometry.slip_k=5 on tiny.yaml: "},
+  };
+  for (const auto& [body, expected] : cases) {
+    try {
+      LoadSweepSpec(Write(dir + "bad.yaml", body));
+      ADD_FAILURE() << "no error for " << body;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(expected)) << body;
+    }
+  }
 }
 
 TEST(SweepJob, SameResultSeriallyAndOnTwoThreadsAtOnce) {
@@ -158,20 +235,23 @@ TEST(SweepJob, SameResultSeriallyAndOnTwoThreadsAtOnce) {
   const SweepSpec spec = LoadSweepSpec(TinySpec(dir));
   const RunScenario base = LoadRunScenario(spec.scenario_paths[0]);
   const auto jobs = PlanSweep(spec);
-  const SweepJobResult a = RunSweepJob(base, jobs[2]), b = RunSweepJob(base, jobs[3]);
+  auto run = [&spec, &base](const SweepJob& j) {
+    return RunSweepJob(base, spec.points[static_cast<std::size_t>(j.point)], j.seed);
+  };
+  const SweepJobResult a = run(jobs[2]), b = run(jobs[3]);
   EXPECT_NE(a.trace_hash, b.trace_hash);  // another seed
   SweepJobResult ta, tb;
-  std::thread t1([&] { ta = RunSweepJob(base, jobs[2]); });
-  std::thread t2([&] { tb = RunSweepJob(base, jobs[3]); });
+  std::thread t1([&] { ta = run(jobs[2]); });
+  std::thread t2([&] { tb = run(jobs[3]); });
   t1.join();
   t2.join();
   EXPECT_EQ(ta.trace_hash, a.trace_hash);
   EXPECT_EQ(tb.trace_hash, b.trace_hash);
   EXPECT_EQ(ta.metrics, a.metrics);
   // The corruption threshold does not reach the trace below the corruption ratio (~21 % here)...
-  EXPECT_EQ(RunSweepJob(base, jobs[6]).trace_hash, a.trace_hash);
+  EXPECT_EQ(run(jobs[6]).trace_hash, a.trace_hash);
   // ...but a crowd of 0 changes the world.
-  EXPECT_NE(RunSweepJob(base, jobs[0]).trace_hash, a.trace_hash);
+  EXPECT_NE(run(jobs[0]).trace_hash, a.trace_hash);
 }
 
 }  // namespace
