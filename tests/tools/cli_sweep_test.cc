@@ -3,6 +3,7 @@
 // Source: dsloc sweep schema (scenarios/sweeps/README.md).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,13 @@ std::string Rows(const std::string& store) {
   const auto r = RunCli("sweep rows " + store);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return r.out;
+}
+
+std::string Text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 int Lines(const std::string& s) {
@@ -166,8 +174,120 @@ TEST(CliSweep, ReportPrintsATableAndWritesCsvAndPng) {
   std::string magic(4, '\0');
   png.read(magic.data(), 4);
   EXPECT_EQ(magic, "\x89PNG");
+  // gnuplot drew it: its script and data stay beside the PNG and the SVG; a heatmap of the two
+  // parameters, cells annotated with their Wilson interval.
+  const std::string gp = Text(dir + "r.gp"), dat = Text(dir + "r.dat"), svg = Text(dir + "r.svg");
+  EXPECT_THAT(gp, HasSubstr("boxxyerror"));
+  EXPECT_THAT(gp, HasSubstr("dat = \"r.dat\""));
+  EXPECT_THAT(dat, HasSubstr("tiny.yaml: crowd.size thresholds.corruption_percent"));
+  EXPECT_THAT(svg, HasSubstr("<svg"));
+  EXPECT_THAT(r.out, HasSubstr("best region"));
+  EXPECT_THAT(r.out, HasSubstr("per point: success with its Wilson 95 % interval"));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_THAT(e.path().filename().string(), Not(HasSubstr(".tmp"))) << "left behind";
+  }
   EXPECT_EQ(RunCli("sweep report " + dir + "r.sqlite --plot " + dir + "r.jpg").exit_code, 2);
   EXPECT_EQ(RunCli("sweep report " + dir + "none.sqlite").exit_code, 2);
+  // The HTML report: one file, the plot inline, the spec, the commit, no network.
+  const auto h = RunCli("sweep report " + dir + "r.sqlite --html " + dir + "r.html");
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  const std::string html = Text(dir + "r.html");
+  EXPECT_THAT(html, HasSubstr("<svg"));
+  EXPECT_THAT(html, HasSubstr("scenarios: [tiny.yaml]"));
+  EXPECT_THAT(html, HasSubstr("dsloc commit <code>"));
+  EXPECT_THAT(html, Not(HasSubstr("http://www.w3.org/Graphics")));  // no external doctype
+  EXPECT_THAT(html, Not(HasSubstr("src=\"http")));
+  const auto j = RunCli("sweep report " + dir + "r.sqlite --json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  EXPECT_THAT(j.out, HasSubstr("\"wilson95\":["));
+}
+
+// A key that only a scenario or robot file held runs end to end: lost_after_updates and the
+// laser's dropout; sweep job reproduces a row.
+TEST(CliSweep, NewlySweepableKeysRunEndToEnd) {
+  const std::string dir = TestDir();
+  TinySpec(dir);
+  const std::string spec = Write(dir + "keys.yaml",
+                                 "scenarios: [tiny.yaml]\n"
+                                 "grid:\n  lost_after_updates: [1, 5]\n"
+                                 "  laser.dropout: [0, 0.3]\n  duration: [2, 3]\n"
+                                 "seeds: [1]\nmetrics: [sim_seconds, wrong_published_scans]\n");
+  ASSERT_EQ(RunCli("sweep run " + spec + " --out " + dir + "k.sqlite -q").exit_code, 0);
+  const std::string rows = Rows(dir + "k.sqlite");
+  EXPECT_EQ(Lines(rows), 9);
+  EXPECT_THAT(rows, HasSubstr("\"duration\":2,\"laser.dropout\":0.3,\"lost_after_updates\":5"));
+  EXPECT_THAT(rows, HasSubstr("\t2\t0\t"));  // sim_seconds 2, no wrong published scan
+  const auto job = RunCli("sweep job " + dir + "k.sqlite 0");
+  EXPECT_THAT(job.out, HasSubstr("job 0: tiny.yaml seed 1 duration=2 laser.dropout=0"));
+  EXPECT_THAT(job.out, HasSubstr("sim_seconds = 2.000"));
+  const auto bad = RunCli("sweep plan " + Write(dir + "bad.yaml",
+                                                "scenarios: [tiny.yaml]\n"
+                                                "grid: {laser.dropout: [0, 1.5]}\nseeds: [1]\n"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("jinny.yaml"));
+  EXPECT_THAT(bad.err, HasSubstr("dropout: expected a number in [0, 1], got '1.5'"));
+}
+
+TEST(CliSweep, RefineAddsPointsOnlyAtTheEdgeAndResumes) {
+  const std::string dir = TestDir();
+  TinySpec(dir);
+  const std::string spec = Write(dir + "drop.yaml",
+                                 "scenarios: [tiny.yaml]\n"
+                                 "grid: {laser.dropout: [0, 0.3]}\n"
+                                 "seeds: {from: 1, count: 2}\nmetrics: [max_error_m]\n");
+  const std::string store = dir + "d.sqlite";
+  const auto r = RunCli("sweep refine " + spec + " --out " + store +
+                        " --axis laser.dropout --to 0.1 --max-seeds 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 0 passes, 0.3 fails: 0.2 is added (the lattice point nearest halfway), then 0.1.
+  EXPECT_THAT(r.out, HasSubstr("4 jobs of the spec + "));
+  EXPECT_THAT(r.out, HasSubstr("50 % edges along laser.dropout: 1"));
+  const std::string rows = Rows(store);
+  EXPECT_THAT(rows, HasSubstr("\"laser.dropout\":0.2"));
+  EXPECT_THAT(rows, Not(HasSubstr("\"laser.dropout\":0.05")));
+  // Again: nothing left to do, the same rows.
+  const auto again = RunCli("sweep refine " + spec + " --out " + store +
+                            " --axis laser.dropout --to 0.1 --max-seeds 2 -q");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, r.out);
+  EXPECT_EQ(Rows(store), rows);
+  EXPECT_EQ(
+      RunCli("sweep refine " + spec + " --out " + store + " --axis duration --to 1").exit_code, 2);
+}
+
+// Reports never create, change or switch the journal of a file; a locked store says so.
+TEST(CliSweep, ReportsOpenStoresReadOnly) {
+  const std::string dir = TestDir();
+  Write(dir + "empty.sqlite", "");
+  const auto e = RunCli("sweep report " + dir + "empty.sqlite");
+  EXPECT_EQ(e.exit_code, 2);
+  EXPECT_THAT(e.err, HasSubstr("empty results store"));
+  EXPECT_EQ(std::filesystem::file_size(dir + "empty.sqlite"), 0u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "empty.sqlite-wal"));
+  // A foreign database in rollback-journal mode stays so, for report, rows and run.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir + "foreign.db").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(
+      sqlite3_exec(db, "CREATE TABLE t(x); INSERT INTO t VALUES (1)", nullptr, nullptr, nullptr),
+      SQLITE_OK);
+  sqlite3_close(db);
+  const std::string before = Text(dir + "foreign.db");
+  for (const std::string& cmd :
+       {"sweep report " + dir + "foreign.db", "sweep rows " + dir + "foreign.db",
+        "sweep run " + TinySpec(dir) + " --out " + dir + "foreign.db -q"}) {
+    const auto f = RunCli(cmd);
+    EXPECT_EQ(f.exit_code, 2) << cmd;
+    EXPECT_THAT(f.err, HasSubstr("not a dsloc sweep store")) << cmd;
+  }
+  EXPECT_EQ(Text(dir + "foreign.db"), before);
+  // A store held in an exclusive lock (an sqlite3 session) is reported as locked.
+  ASSERT_EQ(sqlite3_open((dir + "foreign.db").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+  const auto locked = RunCli("sweep report " + dir + "foreign.db");
+  sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  EXPECT_EQ(locked.exit_code, 2);
+  EXPECT_THAT(locked.err, HasSubstr("locked by another process"));
 }
 
 }  // namespace
