@@ -120,15 +120,17 @@ void Heatmaps(const SweepMeta& meta, const std::vector<SweepCell>& cells, const 
     std::string mark;
     if (dx && dy) {
       mark = "  set label 1 \"\" at " + Num(*dx) + "," + Num(*dy) +
-             " point pt 6 ps 6 lw 3 lc rgb \"black\" front\n";
+             " point pt 6 ps 9 lw 2 lc rgb \"black\" front\n";
     }
     const std::string idx = std::to_string(block++);
+    const std::string name = std::filesystem::path(sc).filename().string();
     body += range + mark;
     body += "  set palette defined (0 \"#d73027\", 50 \"#fee08b\", 100 \"#1a9850\")\n";
     body += "  set cbrange [0:100]; set cblabel \"success %\"\n";
-    body += "  set title " +
-            Quoted(sc + ": success % [Wilson 95 %]" + (dx && dy ? ", circle: paper default" : "")) +
-            "\n";
+    body +=
+        "  set title " +
+        Quoted(name + ": success % [Wilson 95 %]" + (dx && dy ? ", circle: paper default" : "")) +
+        "\n";
     body += "  plot dat index " + idx +
             " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder lc palette notitle, \\\n"
             "       dat index " +
@@ -138,7 +140,7 @@ void Heatmaps(const SweepMeta& meta, const std::vector<SweepCell>& cells, const 
     if (mit != meta.metrics.end()) {
       body += "  set palette defined (0 \"#ffffe5\", 1 \"#fec44f\", 2 \"#d95f0e\")\n";
       body += "  set cbrange [*:*]; set cblabel " + Quoted(metric) + "\n";
-      body += "  set title " + Quoted(sc + ": " + metric + " (median)") + "\n";
+      body += "  set title " + Quoted(name + ": " + metric + " (median)") + "\n";
       body += "  plot dat index " + idx +
               " using 1:2:3:4:5:6:11 with boxxyerror fs solid 1.0 noborder lc palette notitle, "
               "\\\n       dat index " +
@@ -208,7 +210,8 @@ void Lines(const SweepMeta& meta, const std::vector<SweepRow>& rows, const std::
         plot += std::string(plot.empty() ? "  plot " : ", \\\n       ") + "dat index " + idx +
                 " using " + band + " with filledcurves fs transparent solid 0.2" + lc +
                 " notitle, \\\n       dat index " + idx + " using " + mid +
-                " with linespoints pt 7 lw 2" + lc + " title " + Quoted(sc);
+                " with linespoints pt 7 lw 2" + lc + " title " +
+                Quoted(std::filesystem::path(sc).filename().string());
       }
       body += plot + "\n";
       if (d) body += "  unset arrow 1; unset label 2\n";
