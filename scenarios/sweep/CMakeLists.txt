@@ -12,6 +12,7 @@ dsloc_library(dsloc_sweep
     sweep_metrics.cc
     sweep_overrides.cc
     sweep_plot.cc
+    sweep_plot_files.cc
     sweep_points.cc
     sweep_refine.cc
     sweep_report.cc
