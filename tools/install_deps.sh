@@ -14,6 +14,7 @@ packages=(
   libsqlite3-dev parallel
   nlohmann-json3-dev graphviz
   libzstd-dev
+  gnuplot-nox
 )
 
 missing=()
