@@ -30,8 +30,11 @@ void ReadFootprint(YamlMap m, RobotDescription& r) {
     }
     if (!(area2 > 0.0)) m.Fail("polygon", "a counter-clockwise convex polygon");
     r.radius = max_r;
+    if (r.radius > kMaxRobotRadius) {
+      m.Fail("polygon", "vertices within 5 m of the centre (the robot size cap)");
+    }
   } else {
-    r.radius = m.Number("radius", Range::Positive());
+    r.radius = m.Number("radius", Range{0.0, kMaxRobotRadius, true});
   }
   m.Finish();
 }
@@ -85,6 +88,10 @@ LaserMount ReadLaserMount(YamlMap& m) {
   const double fov_deg = m.NumberOr("fov_deg", 180.0, Range{0.0, 360.0, true});
   const double res_deg = m.NumberOr("resolution_deg", 1.0, Range{0.0, 10.0, true});
   const double beams = fov_deg / res_deg;
+  if (beams > kMaxBeams) {
+    m.Fail("resolution_deg", "at most " + std::to_string(kMaxBeams) +
+                                 " beams per scan (the cap: fov_deg / resolution_deg)");
+  }
   if (std::abs(beams - std::round(beams)) > 1e-6) {
     m.Fail("resolution_deg", "a value that divides fov_deg into whole steps");
   }
@@ -114,7 +121,17 @@ RobotDescription ReadRobot(YamlMap& m) {
   if (m.Has("odometry")) {
     ReadOdometry(m.Map("odometry"), r);
   }
-  for (YamlMap& l : m.MapList("lasers")) r.lasers.push_back(ReadLaserMount(l));
+  for (YamlMap& l : m.MapList("lasers")) {
+    r.lasers.push_back(ReadLaserMount(l));
+    const std::string& name = r.lasers.back().name;
+    if (name.empty()) l.Fail("name", "a non-empty laser name");
+    for (std::size_t i = 0; i + 1 < r.lasers.size(); ++i) {
+      if (r.lasers[i].name == name) {
+        l.Fail("name", "a name no other laser of the robot has (lasers[" + std::to_string(i) +
+                           "] is '" + name + "')");
+      }
+    }
+  }
   m.Finish();
   return r;
 }

@@ -3,6 +3,7 @@
 // Source: scenarios/README.md (`expect:` keys); markings of Lee & Chung (2006) Figs. 6, 8.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,9 +70,11 @@ struct ExpectationResult {
 };
 
 // `valid_places` lists the net's place ids, `categories` its categories (place id lists):
-// unknown places and two places of one category in one marking are rejected with the line.
+// unknown places and two places of one category in one marking are rejected with the line, and
+// so are windows (and converge_before) reaching past the run's `duration` (s).
 Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_places,
-                              const std::vector<std::vector<std::string>>& categories);
+                              const std::vector<std::vector<std::string>>& categories,
+                              double duration = std::numeric_limits<double>::infinity());
 
 // Consecutive identical markings folded into one entry (with the time it first appeared).
 struct TimelineEntry {

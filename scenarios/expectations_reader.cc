@@ -2,14 +2,19 @@
 // Source: dsloc scenario schema (scenarios/README.md).
 #include "core/petri/localization_net.h"
 #include "scenarios/expectations.h"
+#include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
 
-void ReadWindow(YamlMap& m, double& from, double& until) {
+void ReadWindow(YamlMap& m, double& from, double& until, double duration) {
   if (!m.Has("window")) return;
   const auto w = m.Numbers("window", 2, Range::NonNegative());
   if (!(w[1] > w[0])) m.Fail("window", "[from, until] with until > from");
+  if (w[1] > duration + 1e-9) {
+    m.Fail("window", "a window inside the run: until at most the duration (" +
+                         FormatFixed(duration, 2) + " s)");
+  }
   from = w[0];
   until = w[1];
 }
@@ -42,7 +47,8 @@ std::optional<PublishedErrorBounds> ReadPublishedError(YamlMap& m) {
 }  // namespace
 
 Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_places,
-                              const std::vector<std::vector<std::string>>& categories) {
+                              const std::vector<std::vector<std::string>>& categories,
+                              double duration) {
   Expectations e;
   for (YamlMap entry : m.MapList("markings")) {
     MarkingExpectation x;
@@ -64,7 +70,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
       }
       if (n > 1) entry.Fail("places", "a possible marking (one token per category), not " + both);
     }
-    ReadWindow(entry, x.from, x.until);
+    ReadWindow(entry, x.from, x.until, duration);
     x.stay = entry.BoolOr("stay", false);
     entry.Finish();
     e.markings.push_back(x);
@@ -84,10 +90,16 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
       e.final_angle_below_deg = p.Number("final_angle_below_deg", Range::Positive());
     }
     if (p.Has("max_below")) e.max_error_below = p.Number("max_below", Range::Positive());
-    ReadWindow(p, e.error_from, e.error_until);
+    ReadWindow(p, e.error_from, e.error_until, duration);
     p.Finish();
   }
-  if (m.Has("converge_before")) e.converge_before = m.Number("converge_before", Range::Positive());
+  if (m.Has("converge_before")) {
+    e.converge_before = m.Number("converge_before", Range::Positive());
+    if (*e.converge_before > duration + 1e-9) {
+      m.Fail("converge_before",
+             "a time within the run (duration " + FormatFixed(duration, 2) + " s)");
+    }
+  }
   if (m.Has("goals_reached_at_least")) {
     e.goals_reached_at_least = static_cast<int>(m.Integer("goals_reached_at_least", 1, 1000000));
   }
@@ -104,7 +116,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     if (!x.max_above && !x.max_below && !x.min_above && !x.min_below) {
       entry.Fail("max_above", "one of max_above, max_below, min_above, min_below");
     }
-    ReadWindow(entry, x.from, x.until);
+    ReadWindow(entry, x.from, x.until, duration);
     entry.Finish();
     e.measures.push_back(x);
   }

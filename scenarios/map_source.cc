@@ -73,4 +73,9 @@ DriveType MapSourceDrive(const std::string& path) {
   return kCarmenLogDrive;
 }
 
+std::vector<std::string> MapSourceFiles(const std::string& path) {
+  if (IsSimScenario(path)) return SimScenarioFiles(LoadSimScenario(path));
+  return {path};
+}
+
 }  // namespace dsloc

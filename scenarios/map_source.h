@@ -32,5 +32,7 @@ MapSource LoadMapSource(const std::string& path, bool skip_malformed);
 // The drive of LoadMapSource(path)'s robot without running anything: a sim scenario's robot
 // (the scenario is loaded and validated), kCarmenLogDrive for a log (not read).
 DriveType MapSourceDrive(const std::string& path);
+// The files LoadMapSource(path) reads: the log, or the scenario and the files it refers to.
+std::vector<std::string> MapSourceFiles(const std::string& path);
 
 }  // namespace dsloc

@@ -108,6 +108,10 @@ void ReadBehaviour(YamlMap m, BehaviourSpec& b) {
 
 }  // namespace
 
+void RequireExpectations(const RunScenario& s) {
+  if (!s.no_expectations.empty()) throw InputError(s.no_expectations);
+}
+
 LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerParams& defaults,
                                     DriveType drive) {
   RunScenario s;
@@ -142,7 +146,7 @@ RunScenario LoadRunScenario(const std::string& path) {
       e.Fail("at",
              "a time after the previous event's (" + FormatFixed(s.kidnaps.back().at, 2) + " s)");
     }
-    const auto to = e.Numbers("kidnap", 3);
+    const auto to = e.Numbers("kidnap", 3, Range::Coordinate());
     k.to = {to[0], to[1], NormalizeAngle(to[2] * kDeg)};
     k.where = e.Where("kidnap");
     e.Finish();
@@ -160,8 +164,16 @@ RunScenario LoadRunScenario(const std::string& path) {
       for (int p : c.places) ids.push_back(net.net.places()[static_cast<std::size_t>(p)].id);
       categories.push_back(ids);
     }
-    s.expect = ReadExpectations(m.Map("expect"), places, categories);
+    s.expect = ReadExpectations(m.Map("expect"), places, categories, s.sim.duration);
+    const Expectations& x = s.expect;
+    const bool none = x.markings.empty() && x.never.empty() && !x.final_error_below &&
+                      !x.final_angle_below_deg && !x.max_error_below && !x.converge_before &&
+                      !x.goals_reached_at_least && x.measures.empty() && !x.beats_always_update &&
+                      !x.published_error && !m.Map("expect").Has("not_worse_than_always_update");
+    if (none) s.no_expectations = m.Where("expect") + ": expected at least one check, got none";
   } else {
+    s.no_expectations = path + ": expect: expected an expect: block with at least one check " +
+                        "(a closed-loop run has nothing to judge without one)";
     s.expect.published_error = PublishedErrorBounds{};  // on by default, as under `expect:`
   }
   m.Finish();

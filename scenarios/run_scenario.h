@@ -38,7 +38,13 @@ struct RunScenario {
   bool scripted_motion = false;  // `motion:` given: the script drives, not the behaviours
   std::vector<KidnapEvent> kidnaps;
   Expectations expect;
+  // Set when the file has no `expect:` block or one that checks nothing: `dsloc run` refuses
+  // it (RequireExpectations); other tools (render) may still run it.
+  std::string no_expectations;
 };
+
+// Throws InputError with s.no_expectations when it is set.
+void RequireExpectations(const RunScenario& s);
 
 RunScenario LoadRunScenario(const std::string& path);
 

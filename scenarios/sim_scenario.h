@@ -3,13 +3,23 @@
 // Source: dsloc scenario schema (scenarios/README.md).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/io/yaml_map.h"
 #include "scenarios/motion_script.h"
 #include "sim/simulation.h"
 
 namespace dsloc {
+
+// Caps on what drives a run's time and memory: the simulated duration and the walkers.
+inline constexpr double kMaxDurationSeconds = 3600.0;
+inline constexpr std::int64_t kMaxWalkers = 500;
+
+// Empty when `seconds` is a usable duration at `physics_hz` (finite, > 0, within the cap, at
+// least one tick); else what is expected (for the YAML key and the --duration flags).
+std::string DurationProblem(double seconds, int physics_hz);
 
 struct SimScenario {
   std::string file;
@@ -25,5 +35,8 @@ SimScenario ReadSimSection(YamlMap& m);
 // A file holding only the simulation keys (dsloc sim).
 SimScenario LoadSimScenario(const std::string& path);
 CrowdSpec ReadCrowd(YamlMap m);
+// Every file the scenario read: itself, its world, its robot and the world's bitmap map files
+// (for the rule that an output never replaces an input).
+std::vector<std::string> SimScenarioFiles(const SimScenario& s);
 
 }  // namespace dsloc

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace dsloc {
 namespace {
@@ -340,8 +342,15 @@ Bounds PhysicsWorld::StaticBounds() const {
 OccupancyGrid PhysicsWorld::Rasterize(double resolution, double margin) const {
   const Bounds b = StaticBounds();
   const Pose2 origin{b.min.x - margin, b.min.y - margin, 0.0};
-  const int w = static_cast<int>(std::ceil((b.max.x - b.min.x + 2 * margin) / resolution));
-  const int h = static_cast<int>(std::ceil((b.max.y - b.min.y + 2 * margin) / resolution));
+  const double wd = std::ceil((b.max.x - b.min.x + 2 * margin) / resolution);
+  const double hd = std::ceil((b.max.y - b.min.y + 2 * margin) / resolution);
+  const std::string too_big = GridSizeProblem(wd, hd);
+  if (!too_big.empty()) {
+    throw std::invalid_argument("the world rasterised at " + std::to_string(resolution) +
+                                " m: " + too_big);
+  }
+  const int w = static_cast<int>(wd);
+  const int h = static_cast<int>(hd);
   OccupancyGrid grid(w, h, resolution, origin, Cell::kFree);
   // A cell is occupied when its centre lies inside (or within half a cell of) static geometry.
   const double half = resolution / 2.0;

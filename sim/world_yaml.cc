@@ -3,7 +3,10 @@
 #include "sim/world_yaml.h"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+
+#include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
@@ -21,8 +24,17 @@ Wall ReadWall(YamlMap m) {
   for (YamlMap d : m.MapList("doors")) {
     Door door;
     door.width = d.NumberOr("width", 0.9, Range::Positive());
+    if (!(door.width < length)) {
+      d.Fail("width", "a door narrower than its wall (" + FormatFixed(length, 2) + " m long)");
+    }
     door.at = d.Number("at", Range::Between(door.width / 2.0, length - door.width / 2.0));
     door.open = d.BoolOr("open", true);
+    for (const Door& other : w.doors) {
+      if (std::abs(other.at - door.at) < (other.width + door.width) / 2.0) {
+        d.Fail("at", "a door that does not overlap the wall's door at " + FormatFixed(other.at, 2) +
+                         " m (width " + FormatFixed(other.width, 2) + " m)");
+      }
+    }
     d.Finish();
     w.doors.push_back(door);
   }
@@ -33,7 +45,7 @@ Wall ReadWall(YamlMap m) {
 Box ReadBox(YamlMap m) {
   Box b;
   b.center = m.Point("center");
-  b.size = m.Point("size", Range::Positive());
+  b.size = m.Point("size", Range{0.0, 2.0 * kMaxCoordinate, true});
   b.angle = m.NumberOr("angle_deg", 0.0, Range::Between(-360, 360)) * kDeg;
   b.height = m.NumberOr("height", 1.0, Range::Positive());
   m.Finish();
@@ -43,7 +55,7 @@ Box ReadBox(YamlMap m) {
 Circle ReadCircle(YamlMap m) {
   Circle c;
   c.center = m.Point("center");
-  c.radius = m.Number("radius", Range::Positive());
+  c.radius = m.Number("radius", Range{0.0, kMaxCoordinate, true});
   c.height = m.NumberOr("height", 2.0, Range::Positive());
   m.Finish();
   return c;
@@ -66,7 +78,7 @@ Polygon ReadPolygon(YamlMap m) {
 CurvedWall ReadArc(YamlMap m) {
   CurvedWall a;
   a.center = m.Point("center");
-  a.radius = m.Number("radius", Range::Positive());
+  a.radius = m.Number("radius", Range{0.0, kMaxCoordinate, true});
   a.from = m.Number("from_deg", Range::Between(-720, 720)) * kDeg;
   a.to = m.Number("to_deg", Range::Between(-720, 720)) * kDeg;
   if (!(a.to > a.from)) m.Fail("to_deg", "a value > from_deg");
@@ -100,6 +112,10 @@ WorldDescription LoadWorld(const std::string& path) {
   if (m.Has("bitmap")) {
     YamlMap b = m.Map("bitmap");
     w.bitmap_yaml = ResolveBeside(path, b.String("map"));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(w.bitmap_yaml, ec)) {
+      b.Fail("map", "an existing map_server YAML file (" + w.bitmap_yaml + " not found)");
+    }
     w.bitmap_height = b.NumberOr("height", 2.5, Range::Positive());
     b.Finish();
   }

@@ -10,6 +10,7 @@
 #include "core/common/trajectory_error.h"
 #include "core/io/input_error.h"
 #include "core/io/map_server.h"
+#include "core/io/output_batch.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_compare.h"
 #include "scenarios/map_build.h"
@@ -30,6 +31,8 @@ struct BuildOptions {
 
 int RunBuild(const BuildOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::string pgm = fs::path(o.output).replace_extension(".pgm").string();
+  PrepareOutputs({o.output, pgm, o.trajectory}, MapSourceFiles(o.input));
   const MapSource src = LoadMapSource(o.input, o.skip_malformed);
   MapBuildOptions mo;
   mo.original_himm = o.himm == "original";
@@ -45,8 +48,10 @@ int RunBuild(const BuildOptions& o) {
   const MapBuildReport report = BuildMapFromSource(src, mo);
   if (!mo.reference_poses) std::cerr << "\n";
   const MapBuildResult& r = report.map;
-  SaveMapServerMapAtomically(r.grid, o.output);
-  if (!o.trajectory.empty()) WriteFileAtomically(o.trajectory, TrajectoryCsv(src, r.poses));
+  OutputBatch outputs;  // the map and the trajectory, all or none
+  AddMapServerMap(outputs, r.grid, o.output);
+  if (!o.trajectory.empty()) outputs.Add(o.trajectory, TrajectoryCsv(src, r.poses));
+  outputs.Commit();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const TrajectoryError& ate = report.ate;
   const std::optional<MapAgreement>& truth = report.truth;
@@ -91,6 +96,9 @@ int RunBuild(const BuildOptions& o) {
   return kExitOk;
 }
 
+// The largest `map compare --tolerance`: each cell looks at (2 t + 1)^2 neighbours.
+constexpr int kMaxToleranceCells = 20;
+
 struct CompareOptions {
   std::string built, reference, diff;
   int tolerance = 1;
@@ -98,11 +106,14 @@ struct CompareOptions {
 };
 
 int RunCompare(const CompareOptions& o) {
+  const std::string diff =
+      o.diff.empty() ? fs::path(o.built).replace_extension("").string() + "_diff.png" : o.diff;
+  std::vector<std::string> inputs = MapServerFiles(o.built);
+  for (const std::string& f : MapServerFiles(o.reference)) inputs.push_back(f);
+  PrepareOutputs({diff}, inputs);
   const OccupancyGrid built = LoadMapServerMap(o.built);
   const OccupancyGrid ref = LoadMapServerMap(o.reference);
   const MapAgreement a = CompareOccupied(built, ref, o.tolerance);
-  const std::string diff =
-      o.diff.empty() ? fs::path(o.built).replace_extension("").string() + "_diff.png" : o.diff;
   std::vector<uchar> png;
   cv::imencode(".png", DifferenceImage(built, ref, o.tolerance), png);
   WriteFileAtomically(diff, std::string(png.begin(), png.end()));
@@ -146,7 +157,8 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
       ->add_option("--matcher", b->matcher,
                    "field (distance-field search + Gauss-Newton) or risf (RISF pattern search)")
       ->check(CLI::IsMember({"field", "risf"}));
-  build->add_option("--resolution", b->resolution, "m per cell")->check(CLI::PositiveNumber);
+  build->add_option("--resolution", b->resolution, "m per cell, in [0.01, 1] (default 0.05)")
+      ->check(NumberIn(0.01, 1.0, "m per cell"));
   build->add_flag("--skip-malformed", b->skip_malformed, "skip and count malformed log lines");
   build->add_flag("--json", b->json, "machine-readable summary");
   build->callback([b, &exit_code]() { exit_code = RunBuild(*b); });
@@ -155,7 +167,8 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
   cmp->add_option("built", c->built, "map YAML")->required();
   cmp->add_option("reference", c->reference, "map YAML")->required();
   cmp->add_option("--diff", c->diff, "difference PNG (default: <built>_diff.png)");
-  cmp->add_option("--tolerance", c->tolerance, "cells")->check(CLI::NonNegativeNumber);
+  cmp->add_option("--tolerance", c->tolerance, "cells, in [0, 20] (default 1)")
+      ->check(NumberIn(0, kMaxToleranceCells, "cells"));
   cmp->add_flag("--json", c->json, "machine-readable summary");
   cmp->callback([c, &exit_code]() { exit_code = RunCompare(*c); });
 }

@@ -47,6 +47,7 @@ Marking ParseMarking(const PetriNet& net, const std::string& text) {
 
 int RunNet(const NetOptions& o) {
   if (o.dot == o.pnml) throw InputError("give exactly one of --dot or --pnml");
+  if (o.output != "-") PrepareOutputs({o.output}, {o.net_file});
   const LoadedPetriNet loaded =
       o.net_file.empty() ? LoadLocalizationNet() : LoadPetriNetYamlFile(o.net_file);
   const Marking m = o.marking.empty() ? loaded.initial : ParseMarking(loaded.net, o.marking);

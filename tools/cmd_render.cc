@@ -117,12 +117,12 @@ int RunRenderCommand(const RenderOptions& o) {
   if (o.every < 1) throw InputError("--every: expected an integer >= 1");
   RenderableScenario scenario = LoadRenderableScenario(o.scenario);
   SimScenario& s = scenario.sim;
+  PrepareOutputs({o.output}, SimScenarioFiles(s));
   if (o.seed) s.config.seed = *o.seed;
   scenario.seed = o.seed;
   if (o.duration) {
-    if (!(*o.duration > 0.0) || !std::isfinite(*o.duration)) {
-      throw InputError("--duration: expected a finite number of seconds > 0");
-    }
+    const std::string bad = DurationProblem(*o.duration, s.config.physics_hz);
+    if (!bad.empty()) throw InputError("--duration: expected " + bad);
     s.duration = *o.duration;
   }
   if (o.snapshot) return Snapshot(o, scenario, w, h);
@@ -193,7 +193,7 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--frames-dir", opts->frames_dir, "Also write frames as PNG into this folder");
   sub->add_option("--snapshot", opts->snapshot, "Write one PNG (-o FILE.png) at this time (s)");
   sub->add_option("--codec", opts->codec, "mp4v (default), avc1 or mjpg");
-  sub->add_option("--seed", opts->seed, "Override the scenario's seed");
+  AddSeedOption(sub, opts->seed, "Override the scenario's seed");
   sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
   sub->add_flag("--no-progress", opts->no_progress, "No progress bar on stderr");
   sub->callback([opts, &exit_code] {

@@ -15,7 +15,7 @@ namespace {
 
 struct ReplayCliOptions {
   std::string log, map, localization;
-  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> seed;  // default 1
   bool features = false, skip_malformed = false, json = false, quiet = false;
 };
 
@@ -44,7 +44,7 @@ std::string ErrorLine(const TrajectoryError& e) {
 
 int RunReplay(const ReplayCliOptions& o) {
   ReplayOptions ro;  // bad parameters fail before the log is read
-  ro.seed = o.seed;
+  ro.seed = o.seed.value_or(1);
   ro.features = o.features;
   if (!o.localization.empty()) {
     ro.params = LoadLocalizerParams(o.localization, ro.params, MapSourceDrive(o.log));
@@ -98,7 +98,7 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
   CLI::App* c = app.add_subcommand("replay", "Discrete-status localizer on a recorded log");
   c->add_option("log", o->log, "CARMEN log (.log, .gz) or sim scenario (.yaml)")->required();
   c->add_option("--map", o->map, "map_server map YAML")->required();
-  c->add_option("--seed", o->seed, "localizer seed");
+  AddSeedOption(c, o->seed, "localizer seed (default 1)");
   c->add_option("--localization", o->localization,
                 "YAML of localizer parameters (the keys of a scenario's localization: block)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");

@@ -81,6 +81,7 @@ Json ChecksJson(const std::vector<ExpectationResult>& checks) {
 
 Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   const RunScenario s = LoadRunScenario(path);
+  PrepareOutputs({o.trace, o.junit}, SimScenarioFiles(s.sim));
   RunOptions ro;
   ro.seed = o.seed;
   if (o.no_status_switching) ro.status_switching = false;
@@ -160,6 +161,8 @@ int RunCommand(const RunCliOptions& o) {
     if (!o.trace.empty()) inputs.push_back(o.trace);
     CheckJUnitPath(o.junit, inputs);
   }
+  // Load everything first: bad input anywhere fails before anything runs.
+  for (const auto& f : files) RequireExpectations(LoadRunScenario(f));
   if (o.seeds_given) {
     SeedsCliOptions so = o.seeds;
     so.junit = o.junit;
@@ -170,8 +173,6 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.trace.empty() && files.size() != 1) {
     throw InputError("--trace: give exactly one scenario");
   }
-  // Load everything first: bad input anywhere fails before anything runs.
-  for (const auto& f : files) LoadRunScenario(f);
   bool all = true;
   Json json = Json::array();
   std::vector<JUnitSuite> suites;
@@ -215,7 +216,7 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
       "Run closed-loop scenarios (default: the paper suite in scenarios/paper) and check "
       "their expectations; exit 1 when one fails");
   sub->add_option("scenario", o->scenarios, "Scenario YAML files");
-  sub->add_option("--seed", o->seed, "Override the scenario's seed");
+  AddSeedOption(sub, o->seed, "Override the scenario's seed");
   sub->add_option("--trace", o->trace, "Write a JSONL trace, one line per localizer update");
   sub->add_flag("--json", o->json, "Print the result as JSON");
   CLI::Option* junit = sub->add_option(

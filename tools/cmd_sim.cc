@@ -10,6 +10,7 @@
 
 #include "core/io/input_error.h"
 #include "scenarios/sim_run.h"
+#include "scenarios/sim_scenario.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
 
@@ -26,11 +27,11 @@ struct SimOptions {
 
 int RunSimCommand(const SimOptions& o) {
   SimScenario s = LoadSimScenario(o.scenario);
+  PrepareOutputs({o.trace}, SimScenarioFiles(s));
   if (o.seed) s.config.seed = *o.seed;
   if (o.duration) {
-    if (!(*o.duration > 0.0) || !std::isfinite(*o.duration)) {
-      throw InputError("--duration: expected a finite number of seconds > 0");
-    }
+    const std::string bad = DurationProblem(*o.duration, s.config.physics_hz);
+    if (!bad.empty()) throw InputError("--duration: expected " + bad);
     s.duration = *o.duration;
   }
   std::ostringstream trace;
@@ -83,7 +84,7 @@ void AddSimCommand(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "sim", "Run a scenario's simulation headless: prints a summary and the trace hash");
   sub->add_option("scenario", opts->scenario, "Scenario YAML file")->required();
-  sub->add_option("--seed", opts->seed, "Override the scenario's seed");
+  AddSeedOption(sub, opts->seed, "Override the scenario's seed");
   sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
   sub->add_option("--trace", opts->trace, "Write a JSONL trace (one line per scan)");
   sub->add_flag("--json", opts->json, "Print the summary as one JSON object");

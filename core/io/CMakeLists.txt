@@ -5,6 +5,8 @@ dsloc_library(dsloc_core_io
     carmen_log.cc
     feature_map_io.cc
     map_server.cc
+    output_batch.cc
+    output_guard.cc
     petri_net_dot.cc
     petri_net_pnml.cc
     petri_net_yaml.cc

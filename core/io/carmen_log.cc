@@ -42,14 +42,24 @@ class Fields {
     }
     return v;
   }
-  int Count(const char* what, int max) {
+  int Count(const char* what, int min, int max) {
     const double v = Number(what);
-    if (v < 0 || v > max || v != std::floor(v)) {
-      throw InputError(where_ + ": bad " + what + " " + std::to_string(v));
+    if (v < min || v > max || v != std::floor(v)) {
+      throw InputError(where_ + ": " + what + ": expected an integer in [" + std::to_string(min) +
+                       ", " + std::to_string(max) + "], got " + Token(-1));
     }
     return static_cast<int>(v);
   }
   void Skip(std::size_t n) { i_ += n; }
+  const std::string& where() const { return where_; }
+  // The field just read (offset -1) as written in the line.
+  std::string Token(int offset) const {
+    const std::size_t i = i_ + static_cast<std::size_t>(static_cast<long>(offset));
+    return i < toks_.size() ? "'" + toks_[i] + "'" : "nothing";
+  }
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(where_ + ": " + what + ", got " + Token(-1));
+  }
   std::size_t remaining() const { return i_ < toks_.size() ? toks_.size() - i_ : 0; }
 
  private:
@@ -88,7 +98,10 @@ LaserScan MakeScan(const std::vector<double>& readings, double angle_min, double
 
 std::vector<double> Readings(Fields& f, int n) {
   std::vector<double> r(static_cast<std::size_t>(n));
-  for (double& v : r) v = f.Number("range reading");
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    r[i] = f.Number("range reading");
+    if (r[i] < 0.0) f.Fail("range reading " + std::to_string(i) + ": expected a range >= 0 m");
+  }
   return r;
 }
 
@@ -101,7 +114,7 @@ Pose2 ReadPose(Fields& f) {
 CarmenScan ParseOldLaser(Fields& f, const std::string& type, const LaserDefaults& d) {
   CarmenScan s;
   s.type = type;
-  const int n = f.Count("beam count", kMaxBeams);
+  const int n = f.Count("beam count", 1, kMaxBeams);
   const std::vector<double> r = Readings(f, n);
   s.laser_pose = ReadPose(f);
   s.robot_pose = ReadPose(f);
@@ -125,15 +138,15 @@ CarmenScan ParseRobotLaser(Fields& f) {
   const double max_range = f.Number("maximum range");
   f.Number("accuracy");
   f.Number("remission mode");
-  const int n = f.Count("beam count", kMaxBeams);
+  const int n = f.Count("beam count", 1, kMaxBeams);
   const std::vector<double> r = Readings(f, n);
-  const int m = f.Count("remission count", kMaxBeams);
+  const int m = f.Count("remission count", 0, kMaxBeams);
   for (int i = 0; i < m; ++i) f.Number("remission");
   s.laser_pose = ReadPose(f);
   s.robot_pose = ReadPose(f);
   for (const char* w : {"tv", "rv", "forward safety", "side safety", "turn axis"}) f.Number(w);
   s.timestamp = f.Number("timestamp");
-  if (!(max_range > 0.0)) throw InputError("maximum range must be > 0");
+  if (!(max_range > 0.0)) throw InputError(f.where() + ": maximum range must be > 0");
   s.scan = MakeScan(r, start, res, max_range);
   return s;
 }

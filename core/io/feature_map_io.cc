@@ -3,9 +3,10 @@
 #include "core/io/feature_map_io.h"
 
 #include <charconv>
-#include <fstream>
 #include <numbers>
+#include <sstream>
 
+#include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
 #include "core/io/yaml_map.h"
 
@@ -40,15 +41,14 @@ FeatureMap LoadFeatureMap(const std::string& path) {
 }
 
 void SaveFeatureMap(const FeatureMap& map, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot open feature map for writing");
+  std::ostringstream out;
   out << "lines:\n";
   if (map.lines.empty()) out << "  []\n";
   for (const LineFeature& f : map.lines) {
     out << "  - {rho: " << Shortest(f.rho) << ", theta: " << Shortest(f.theta) << ", extent: ["
         << Shortest(f.t0) << ", " << Shortest(f.t1) << "]}\n";
   }
-  if (!out) throw InputError(path + ": write failed");
+  WriteFileAtomically(path, out.str());
 }
 
 }  // namespace dsloc

@@ -9,6 +9,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
+#include "core/io/output_batch.h"
 #include "core/io/pgm_image.h"
 #include "core/io/yaml_map.h"
 
@@ -24,6 +25,8 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 GrayImage ReadOtherImage(const std::string& path) {
   const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty()) throw InputError(path + ": cannot open or decode image");
+  const std::string too_big = GridSizeProblem(m.cols, m.rows);
+  if (!too_big.empty()) throw InputError(path + ": " + too_big);
   if (m.depth() != CV_8U) throw InputError(path + ": expected an 8-bit image");
   GrayImage img{m.cols, m.rows, {}};
   img.pixels.resize(static_cast<std::size_t>(m.cols) * static_cast<std::size_t>(m.rows));
@@ -65,7 +68,7 @@ OccupancyGrid LoadMapServerMap(const std::string& yaml_path) {
   YamlMap m = YamlMap::LoadFile(yaml_path);
   const std::string image = m.String("image");
   const double resolution = m.Number("resolution", Range::Positive());
-  const std::vector<double> origin = m.Numbers("origin", 3);
+  const std::vector<double> origin = m.Numbers("origin", 3, Range::Coordinate());
   const bool negate = ReadNegate(m);
   const double occupied_thresh = m.Number("occupied_thresh", Range::Between(0.0, 1.0));
   const double free_thresh = m.Number("free_thresh", Range::Between(0.0, 1.0));
@@ -99,9 +102,8 @@ OccupancyGrid LoadMapServerMap(const std::string& yaml_path) {
   return grid;
 }
 
-void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path) {
-  const std::filesystem::path yaml(yaml_path);
-  const std::filesystem::path pgm = std::filesystem::path(yaml).replace_extension(".pgm");
+void AddMapServerMap(OutputBatch& batch, const OccupancyGrid& grid, const std::string& yaml_path) {
+  const std::filesystem::path pgm = std::filesystem::path(yaml_path).replace_extension(".pgm");
   GrayImage img{grid.width(), grid.height(), {}};
   img.pixels.resize(grid.cells().size());
   for (int row = 0; row < grid.height(); ++row) {
@@ -112,34 +114,32 @@ void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path) {
                  static_cast<std::size_t>(col)] = v;
     }
   }
-  WritePgm(img, pgm.string());
-  std::ofstream out(yaml_path);
-  if (!out) throw InputError(yaml_path + ": cannot open map YAML for writing");
   const Pose2& o = grid.origin();
-  out << "image: " << pgm.filename().string() << "\n"
-      << "mode: trinary\n"
-      << "resolution: " << Shortest(grid.resolution()) << "\n"
-      << "origin: [" << Shortest(o.x) << ", " << Shortest(o.y) << ", " << Shortest(o.theta) << "]\n"
-      << "negate: 0\n"
-      << "occupied_thresh: 0.65\n"
-      << "free_thresh: 0.196\n";
-  if (!out) throw InputError(yaml_path + ": write failed");
+  const std::string yaml = "image: " + pgm.filename().string() + "\n" + "mode: trinary\n" +
+                           "resolution: " + Shortest(grid.resolution()) + "\n" + "origin: [" +
+                           Shortest(o.x) + ", " + Shortest(o.y) + ", " + Shortest(o.theta) + "]\n" +
+                           "negate: 0\n" + "occupied_thresh: 0.65\n" + "free_thresh: 0.196\n";
+  batch.Add(pgm.string(), EncodePgm(img));
+  batch.Add(yaml_path, yaml);
 }
 
-// Saves YAML + PGM into a temporary folder beside the target, then renames both into place.
-void SaveMapServerMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path) {
-  const std::filesystem::path target = std::filesystem::absolute(yaml_path);
-  const std::filesystem::path tmp = TempPathBeside(target);
-  std::error_code ec;
-  std::filesystem::create_directories(tmp, ec);
-  if (ec) throw InputError(yaml_path + ": cannot write beside it: " + ec.message());
-  const std::filesystem::path tmp_yaml = tmp / target.filename();
-  SaveMapServerMap(grid, tmp_yaml.string());
-  const std::filesystem::path pgm = std::filesystem::path(tmp_yaml).replace_extension(".pgm");
-  std::filesystem::rename(pgm, std::filesystem::path(target).replace_extension(".pgm"), ec);
-  if (!ec) std::filesystem::rename(tmp_yaml, target, ec);
-  std::filesystem::remove_all(tmp);
-  if (ec) throw InputError(yaml_path + ": cannot write: " + ec.message());
+void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path) {
+  OutputBatch batch;
+  AddMapServerMap(batch, grid, yaml_path);
+  batch.Commit();
+}
+
+std::vector<std::string> MapServerFiles(const std::string& yaml_path) {
+  std::vector<std::string> files{yaml_path};
+  try {
+    const YAML::Node n = YAML::LoadFile(yaml_path);
+    if (n.IsMap() && n["image"] && n["image"].IsScalar()) {
+      files.push_back(ResolveBeside(yaml_path, n["image"].as<std::string>()));
+    }
+  } catch (const std::exception&) {
+    // The loader reports a malformed map; the list stays the YAML file alone.
+  }
+  return files;
 }
 
 }  // namespace dsloc

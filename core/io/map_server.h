@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "core/io/output_batch.h"
 #include "core/map/occupancy_grid.h"
 
 namespace dsloc {
@@ -16,12 +18,15 @@ namespace dsloc {
 // Throws InputError naming the file and the key or byte offset on any malformed input.
 OccupancyGrid LoadMapServerMap(const std::string& yaml_path);
 
-// Writes `<yaml_path>` and a binary PGM beside it (same stem, ".pgm") the way map_saver does:
-// occupied 0, free 254, unknown 205, occupied_thresh 0.65, free_thresh 0.196, negate 0, trinary.
-// Throws InputError if a file cannot be written.
+// Adds `<yaml_path>` and a binary PGM beside it (same stem, ".pgm") to `batch`, the way
+// map_saver writes them: occupied 0, free 254, unknown 205, occupied_thresh 0.65, free_thresh
+// 0.196, negate 0, trinary. Nothing is in place before batch.Commit(). Throws InputError.
+void AddMapServerMap(OutputBatch& batch, const OccupancyGrid& grid, const std::string& yaml_path);
+// AddMapServerMap and Commit: both files, or neither. Throws InputError.
 void SaveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path);
-// SaveMapServerMap into a temporary folder beside the target, then both files renamed into
-// place: a failure leaves no half-written map. Throws InputError.
-void SaveMapServerMapAtomically(const OccupancyGrid& grid, const std::string& yaml_path);
+
+// The files a map_server map reads: the YAML and, when it names one, its image (for the rule
+// that an output never replaces an input).
+std::vector<std::string> MapServerFiles(const std::string& yaml_path);
 
 }  // namespace dsloc

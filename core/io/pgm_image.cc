@@ -6,7 +6,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 namespace {
@@ -74,6 +76,8 @@ GrayImage ReadPgm(const std::string& path) {
   img.width = static_cast<int>(cur.Integer(1, 1 << 16, "image width"));
   img.height = static_cast<int>(cur.Integer(1, 1 << 16, "image height"));
   const long maxval = cur.Integer(1, 255, "maxval in [1, 255] (16-bit PGM is not supported)");
+  const std::string too_big = GridSizeProblem(img.width, img.height);
+  if (!too_big.empty()) throw InputError(path + ": " + too_big);
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
   img.pixels.resize(n);
   const auto scale = [maxval](long v) {
@@ -102,13 +106,15 @@ GrayImage ReadPgm(const std::string& path) {
   return img;
 }
 
+std::string EncodePgm(const GrayImage& image) {
+  std::string out =
+      "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+  out.append(reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size());
+  return out;
+}
+
 void WritePgm(const GrayImage& image, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path + ": cannot open image file for writing");
-  out << "P5\n" << image.width << " " << image.height << "\n255\n";
-  out.write(reinterpret_cast<const char*>(image.pixels.data()),
-            static_cast<std::streamsize>(image.pixels.size()));
-  if (!out) throw InputError(path + ": write failed");
+  WriteFileAtomically(path, EncodePgm(image));
 }
 
 }  // namespace dsloc

@@ -22,7 +22,9 @@ struct GrayImage {
 // Throws InputError("file: byte N: expected ...") on any malformed header or truncated data.
 GrayImage ReadPgm(const std::string& path);
 
-// Writes a binary P5 PGM with maxval 255. Throws InputError if the file cannot be written.
+// The bytes of a binary P5 PGM with maxval 255.
+std::string EncodePgm(const GrayImage& image);
+// Writes EncodePgm(image) atomically (core/io/atomic_file.h). Throws InputError.
 void WritePgm(const GrayImage& image, const std::string& path);
 
 }  // namespace dsloc

@@ -2,10 +2,16 @@
 // Source: yaml-cpp 0.7 node API; dsloc input rules.
 #include "core/io/yaml_map.h"
 
+#include <yaml-cpp/depthguard.h>
+
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 namespace dsloc {
 namespace {
@@ -29,7 +35,56 @@ std::string FormatNumber(double v) {
   return s.str();
 }
 
+// The first place where the text nests deeper than kMaxYamlDepth (flow brackets plus block
+// indentation levels), as "file:line: ..."; empty when it does not. Quotes and comments are
+// skipped roughly: a false alarm needs > kMaxYamlDepth brackets inside strings.
+std::string NestingProblem(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::size_t> indents;  // block indentation levels open above this line
+  int flow = 0, line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::size_t first = line.find_first_not_of(' ');
+    if (flow == 0 && first != std::string::npos && line[first] != '#') {
+      while (!indents.empty() && indents.back() >= first) indents.pop_back();
+      indents.push_back(first);
+    }
+    char quote = 0;
+    for (const char c : line) {
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '#') {
+        break;
+      } else if (c == '[' || c == '{') {
+        ++flow;
+      } else if (c == ']' || c == '}') {
+        flow = std::max(0, flow - 1);
+      }
+      const int depth = flow + static_cast<int>(indents.size());
+      if (depth > kMaxYamlDepth) {
+        return file + ":" + std::to_string(line_no) + ": nesting deeper than " +
+               std::to_string(kMaxYamlDepth) + " levels (the cap for input files)";
+      }
+    }
+  }
+  return "";
+}
+
 }  // namespace
+
+std::optional<std::uint64_t> ParseSeed(const std::string& text) {
+  if (text.empty() || text.size() > 20) return std::nullopt;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+  }
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
 
 std::string Range::Describe() const {
   const double big = std::numeric_limits<double>::max();
@@ -49,11 +104,26 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
 }
 
 YamlMap YamlMap::LoadFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(file + ": is a folder, expected a YAML file");
+  }
+  if (!std::filesystem::exists(file, ec)) throw InputError(file + ": no such file");
   std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
+  if (!in) throw InputError(file + ": cannot open file (not readable)");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxYamlBytes) {
+    throw InputError(file + ": " + std::to_string(size) + " bytes, above the cap of " +
+                     std::to_string(kMaxYamlBytes) + " bytes for a YAML file");
+  }
+  const std::string depth = NestingProblem(file);
+  if (!depth.empty()) throw InputError(depth);
   YAML::Node root;
   try {
     root = YAML::Load(in);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": nesting deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels (the cap for input files)");
   } catch (const YAML::Exception& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
@@ -146,19 +216,9 @@ std::uint64_t YamlMap::Seed(const std::string& key, std::uint64_t fallback) {
   used_.insert(key);
   if (!Has(key)) return fallback;
   const YAML::Node n = Get(key);
-  const std::string s = n.IsScalar() ? n.Scalar() : "";
-  std::size_t used = 0;
-  std::uint64_t v = 0;
-  bool ok = !s.empty() && s[0] != '-';
-  if (ok) {
-    try {
-      v = std::stoull(s, &used);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || used != s.size()) Fail(key, "an unsigned 64-bit integer seed");
-  return v;
+  const std::optional<std::uint64_t> v = ParseSeed(n.IsScalar() ? n.Scalar() : "");
+  if (!v) Fail(key, "an unsigned 64-bit integer seed");
+  return *v;
 }
 
 bool YamlMap::BoolOr(const std::string& key, bool fallback) {
@@ -218,6 +278,10 @@ std::vector<Vec2> YamlMap::Points(const std::string& key, std::size_t min_count)
   if (!node.IsSequence() || node.size() < min_count) {
     Fail(key, "a list of at least " + std::to_string(min_count) + " points [x, y]");
   }
+  if (node.size() > kMaxListLength) {
+    Fail(key, "at most " + std::to_string(kMaxListLength) + " points (the list cap), not " +
+                  std::to_string(node.size()));
+  }
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
@@ -226,7 +290,7 @@ std::vector<Vec2> YamlMap::Points(const std::string& key, std::size_t min_count)
       throw InputError(file_ + ":" + Mark(p) + KeyPath(k) + ": expected a point [x, y], got " +
                        Show(p));
     }
-    out.push_back({ToNumber(p[0], k, Range::Any()), ToNumber(p[1], k, Range::Any())});
+    out.push_back({ToNumber(p[0], k, Range::Coordinate()), ToNumber(p[1], k, Range::Coordinate())});
   }
   return out;
 }
@@ -254,6 +318,10 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
   if (!Has(key)) return {};
   const YAML::Node n = Get(key);
   if (!n.IsSequence()) Fail(key, "a list of mappings");
+  if (n.size() > kMaxListLength) {
+    Fail(key, "at most " + std::to_string(kMaxListLength) + " entries (the list cap), not " +
+                  std::to_string(n.size()));
+  }
   std::vector<YamlMap> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     out.emplace_back(n[i], file_, KeyPath(key) + "[" + std::to_string(i) + "]");

@@ -6,14 +6,19 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "core/io/input_error.h"
 #include "core/common/pose2.h"
+#include "core/io/input_error.h"
 
 namespace dsloc {
+
+// The largest |x| or |y| (m) of a position in any file: keeps the physics engine (single
+// precision) and grids away from absurd numbers such as 1e308.
+inline constexpr double kMaxCoordinate = 1e4;
 
 // A closed interval for numbers read from files; non-finite values are always rejected.
 struct Range {
@@ -24,9 +29,17 @@ struct Range {
   static Range NonNegative() { return {0.0}; }
   static Range Between(double lo, double hi) { return {lo, hi}; }
   static Range Any() { return {}; }
+  static Range Coordinate() { return {-kMaxCoordinate, kMaxCoordinate}; }
   std::string Describe() const;
   bool Contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
 };
+
+// Caps on a YAML input file: its size and how deep mappings and lists nest in it.
+inline constexpr std::uintmax_t kMaxYamlBytes = 16u << 20;
+inline constexpr int kMaxYamlDepth = 64;
+
+// The most entries a list in a file may hold (points, walkers, segments, ...).
+inline constexpr std::size_t kMaxListLength = 10000;
 
 class YamlMap {
  public:
@@ -51,9 +64,10 @@ class YamlMap {
                      const std::string& fallback);
   // A fixed-length list of numbers, e.g. a point [x, y] or a pose [x, y, theta_deg].
   std::vector<double> Numbers(const std::string& key, std::size_t n, Range r = Range::Any());
-  Vec2 Point(const std::string& key, Range r = Range::Any());
+  Vec2 Point(const std::string& key, Range r = Range::Coordinate());
   // A list of at least min_count non-empty strings.
   std::vector<std::string> Strings(const std::string& key, std::size_t min_count);
+  // Points lie within Range::Coordinate(); at most kMaxListLength of them.
   std::vector<Vec2> Points(const std::string& key, std::size_t min_count);
   YamlMap Map(const std::string& key);
   std::vector<YamlMap> MapList(const std::string& key);  // missing key -> empty list
@@ -75,6 +89,10 @@ class YamlMap {
   std::set<std::string> used_;
   mutable std::set<std::string> asked_;  // keys looked up with Has(): known, for messages
 };
+
+// A seed written as decimal digits only, 0 .. 2^64-1 ("-1", "+1", " 1", "1e3" and 2^64 are
+// not seeds); the one parser of the YAML key and the CLI flags.
+std::optional<std::uint64_t> ParseSeed(const std::string& text);
 
 // Resolves `relative` against the folder holding `file` (absolute paths are kept).
 std::string ResolveBeside(const std::string& file, const std::string& relative);

@@ -4,9 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace dsloc {
+
+std::string GridSizeProblem(double width, double height) {
+  if (!(width * height <= static_cast<double>(kMaxGridCells))) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "a %.4g x %.4g cell grid is above the cap of %lld cells (coarser resolution "
+                  "or a smaller area)",
+                  width, height, static_cast<long long>(kMaxGridCells));
+    return text;
+  }
+  return "";
+}
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 origin, Cell fill)
     : width_(width), height_(height), resolution_(resolution), origin_(origin) {
@@ -14,6 +27,8 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 ori
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
     throw std::invalid_argument("OccupancyGrid: resolution must be finite and > 0");
   }
+  const std::string too_big = GridSizeProblem(width, height);
+  if (!too_big.empty()) throw std::invalid_argument("map: " + too_big);
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
 

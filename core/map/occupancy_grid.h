@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/common/pose2.h"
@@ -17,6 +18,14 @@ struct CellIndex {
   int y = 0;
   friend bool operator==(CellIndex, CellIndex) = default;
 };
+
+// The most cells a grid may hold (e.g. 5000 x 5000): a map at a fine resolution over a large
+// area would take gigabytes with its distance fields. Larger grids are refused.
+inline constexpr std::int64_t kMaxGridCells = 25'000'000;
+
+// Empty when a width x height grid (given as doubles: before any integer conversion) is within
+// kMaxGridCells; else the reason, naming the cap.
+std::string GridSizeProblem(double width, double height);
 
 class OccupancyGrid {
  public:

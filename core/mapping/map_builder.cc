@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 namespace dsloc {
 
@@ -49,8 +51,12 @@ OccupancyGrid GridFromPoses(const std::vector<MapInput>& inputs, const std::vect
   // Snap the origin to the lattice so maps of the same run share cells.
   const double ox = std::floor((lo_x - p.margin) / res) * res;
   const double oy = std::floor((lo_y - p.margin) / res) * res;
-  const int w = static_cast<int>(std::ceil((hi_x + p.margin - ox) / res));
-  const int h = static_cast<int>(std::ceil((hi_y + p.margin - oy) / res));
+  const double wd = std::ceil((hi_x + p.margin - ox) / res);
+  const double hd = std::ceil((hi_y + p.margin - oy) / res);
+  const std::string too_big = GridSizeProblem(wd, hd);
+  if (!too_big.empty()) throw std::invalid_argument("map build: " + too_big);
+  const int w = static_cast<int>(wd);
+  const int h = static_cast<int>(hd);
   Himm himm(w, h, res, {ox, oy, 0.0}, p.himm);
   for (std::size_t i = 0; i < scans.size(); ++i) himm.Integrate(poses[i] * p.laser_mount, scans[i]);
   return himm.ToGrid();

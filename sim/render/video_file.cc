@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 #include <system_error>
 
+#include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
 #include "sim/render/frame_renderer.h"
 
@@ -55,7 +56,15 @@ std::string VideoSpecProblem(const VideoSpec& spec) {
 VideoFile::VideoFile(const VideoSpec& spec) : impl_(std::make_unique<Impl>()), spec_(spec) {
   const std::string problem = VideoSpecProblem(spec);
   if (!problem.empty()) throw InputError(problem);
-  const std::filesystem::path target(spec.path);
+  // Symlinks are followed (the resolved file is replaced); a device or FIFO is refused: FFmpeg
+  // seeks in the container it writes.
+  const OutputTarget out = ResolveOutput(spec.path);
+  if (out.direct) {
+    throw InputError("cannot write " + spec.path +
+                     ": a video goes to a regular file, not a device or FIFO");
+  }
+  const std::filesystem::path target = out.path;
+  target_ = target.string();
   std::filesystem::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
@@ -97,7 +106,7 @@ void VideoFile::Write(const cv::Mat& bgr) {
 void VideoFile::Commit() {
   impl_->writer.release();
   std::error_code ec;
-  std::filesystem::rename(temp_, spec_.path, ec);
+  std::filesystem::rename(temp_, target_, ec);
   if (ec) {
     std::filesystem::remove(temp_, ec);
     throw InputError("cannot write " + spec_.path + ": rename failed");

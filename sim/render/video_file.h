@@ -40,6 +40,7 @@ class VideoFile {
   std::unique_ptr<Impl> impl_;
   VideoSpec spec_;
   std::string temp_;
+  std::string target_;  // spec_.path with symlinks resolved
   std::int64_t frames_ = 0;
   bool committed_ = false;
 };

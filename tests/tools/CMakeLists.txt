@@ -38,3 +38,15 @@ add_dependencies(dsloc_cli_map_real_log_tests dsloc)
 dsloc_add_test(dsloc_golden_tests SOURCES golden_trace_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(dsloc_golden_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_golden_tests dsloc)
+
+# The bad-input regression table (>= 150 rows, counts per class printed by one test).
+dsloc_add_test(dsloc_bad_input_tests
+  SOURCES
+    bad_input_base.cc
+    bad_input_cap_cases.cc
+    bad_input_file_cases.cc
+    bad_input_output_cases.cc
+    bad_input_scenario_cases.cc
+    bad_input_table_test.cc)
+target_compile_definitions(dsloc_bad_input_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_bad_input_tests dsloc)

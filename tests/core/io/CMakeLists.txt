@@ -1,5 +1,6 @@
 dsloc_add_test(dsloc_core_io_tests
   SOURCES
+    atomic_file_test.cc
     feature_map_io_test.cc
     map_server_test.cc
     petri_net_dot_test.cc
