@@ -172,8 +172,6 @@ RunScenario LoadRunScenario(const std::string& path) {
                       !x.published_error && !m.Map("expect").Has("not_worse_than_always_update");
     if (none) s.no_expectations = m.Where("expect") + ": expected at least one check, got none";
   } else {
-    s.no_expectations = path + ": expect: expected an expect: block with at least one check " +
-                        "(a closed-loop run has nothing to judge without one)";
     s.expect.published_error = PublishedErrorBounds{};  // on by default, as under `expect:`
   }
   m.Finish();

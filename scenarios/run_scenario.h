@@ -38,8 +38,9 @@ struct RunScenario {
   bool scripted_motion = false;  // `motion:` given: the script drives, not the behaviours
   std::vector<KidnapEvent> kidnaps;
   Expectations expect;
-  // Set when the file has no `expect:` block or one that checks nothing: `dsloc run` refuses
-  // it (RequireExpectations); other tools (render) may still run it.
+  // Set when the `expect:` block checks nothing (`published_error: off` alone): `dsloc run`
+  // refuses it (RequireExpectations); other tools (render) may still run it. Without an
+  // `expect:` block the published-error check is on, so such a file has one check.
   std::string no_expectations;
 };
 

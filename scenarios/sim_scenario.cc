@@ -273,7 +273,7 @@ std::string ReferencedFile(YamlMap& m, const std::string& key, const std::string
   if (std::filesystem::is_directory(path, ec))
     m.Fail(key, "a " + what + " file, not the folder " + path);
   if (!std::filesystem::exists(path, ec)) {
-    m.Fail(key, "an existing " + what + " file (" + path + " not found)");
+    m.Fail(key, "an existing " + what + " file (" + path + ": cannot open file, no such file)");
   }
   return path;
 }

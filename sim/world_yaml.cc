@@ -114,7 +114,8 @@ WorldDescription LoadWorld(const std::string& path) {
     w.bitmap_yaml = ResolveBeside(path, b.String("map"));
     std::error_code ec;
     if (!std::filesystem::is_regular_file(w.bitmap_yaml, ec)) {
-      b.Fail("map", "an existing map_server YAML file (" + w.bitmap_yaml + " not found)");
+      b.Fail("map", "an existing map_server YAML file (" + w.bitmap_yaml +
+                        ": cannot open file, no such file)");
     }
     w.bitmap_height = b.NumberOr("height", 2.5, Range::Positive());
     b.Finish();

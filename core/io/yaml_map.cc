@@ -108,7 +108,8 @@ YamlMap YamlMap::LoadFile(const std::string& file) {
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(file + ": is a folder, expected a YAML file");
   }
-  if (!std::filesystem::exists(file, ec)) throw InputError(file + ": no such file");
+  if (!std::filesystem::exists(file, ec))
+    throw InputError(file + ": cannot open file (no such file)");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open file (not readable)");
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
