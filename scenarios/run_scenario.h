@@ -39,7 +39,14 @@ struct RunScenario {
   bool scripted_motion = false;  // `motion:` given: the script drives, not the behaviours
   std::vector<KidnapEvent> kidnaps;
   Expectations expect;
+  // Set when the `expect:` block checks nothing (`published_error: off` alone): `dsloc run`
+  // refuses it (RequireExpectations); other tools (render) may still run it. Without an
+  // `expect:` block the published-error check is on, so such a file has one check.
+  std::string no_expectations;
 };
+
+// Throws InputError with s.no_expectations when it is set.
+void RequireExpectations(const RunScenario& s);
 
 RunScenario LoadRunScenario(const std::string& path);
 // Values written into the scenario file and into its robot file before they are read (a sweep's

@@ -48,3 +48,15 @@ foreach(script IN ITEMS mcap_cli mcap_check)
            $<TARGET_FILE:dsloc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${script})
   set_tests_properties(${script} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+
+# The bad-input regression table (>= 150 rows, counts per class printed by one test).
+dsloc_add_test(dsloc_bad_input_tests
+  SOURCES
+    bad_input_base.cc
+    bad_input_cap_cases.cc
+    bad_input_file_cases.cc
+    bad_input_output_cases.cc
+    bad_input_scenario_cases.cc
+    bad_input_table_test.cc)
+target_compile_definitions(dsloc_bad_input_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_bad_input_tests dsloc)
