@@ -27,7 +27,7 @@ localization:
   initial_pose: known
 pedestrians:
   walkers:
-    - {start: [5.0, 22.0], route: [[5.0, 19.5]], speed: 1.0}
+    - {start: [4.0, 22.0], route: [[4.0, 19.5]], speed: 1.0}
 YAML
 "$dsloc" run "$work/short.yaml" --mcap "$work/run.mcap" >/dev/null || exit 1
 "$dsloc" run "$work/short.yaml" --mcap "$work/none.mcap" --mcap-compression none >/dev/null || exit 1

@@ -17,7 +17,7 @@ localization:
   initial_pose: known
 pedestrians:
   walkers:
-    - {start: [5.0, 22.0], route: [[5.0, 19.5]], speed: 1.0}
+    - {start: [4.0, 22.0], route: [[4.0, 19.5]], speed: 1.0}
 YAML
 fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1" >&2; fail=1; else echo "ok: $1"; fi; }
