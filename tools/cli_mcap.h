@@ -3,11 +3,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "core/io/input_error.h"
 #include "core/io/mcap/compression.h"
 #include "scenarios/mcap/mcap_recorder.h"
 
@@ -25,18 +23,6 @@ struct McapCliOptions {
     return o;
   }
 };
-
-// Throws InputError when `file` is one of the command's inputs (it would be replaced).
-inline void CheckMcapPath(const std::string& file, const std::vector<std::string>& inputs) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  for (const std::string& in : inputs) {
-    if (!in.empty() && fs::exists(file, ec) && fs::equivalent(file, in, ec)) {
-      throw InputError("--mcap " + file + ": is the input " + in +
-                       "; expected a new file name for the MCAP file");
-    }
-  }
-}
 
 inline void AddMcapOptions(CLI::App* sub, McapCliOptions& o) {
   sub->add_option("--mcap", o.file,

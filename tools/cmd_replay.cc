@@ -6,6 +6,7 @@
 
 #include "core/io/map_server.h"
 #include "scenarios/log_replay.h"
+#include "scenarios/map_source.h"
 #include "scenarios/mcap/run_mcap.h"
 #include "scenarios/run_scenario.h"
 #include "sim/trace_format.h"
@@ -46,7 +47,12 @@ std::string ErrorLine(const TrajectoryError& e) {
 }
 
 int RunReplay(const ReplayCliOptions& o) {
-  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {o.log, o.map, o.localization});
+  if (!o.mcap.file.empty()) {
+    std::vector<std::string> inputs = MapSourceFiles(o.log);
+    for (const std::string& f : MapServerFiles(o.map)) inputs.push_back(f);
+    inputs.push_back(o.localization);
+    PrepareOutputs({o.mcap.file}, inputs);
+  }
   ReplayOptions ro;  // bad parameters fail before the log is read
   ro.seed = o.seed.value_or(1);
   ro.features = o.features;

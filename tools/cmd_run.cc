@@ -18,9 +18,9 @@
 #include "scenarios/run_metrics.h"
 #include "sim/trace.h"
 #include "tools/cli_common.h"
+#include "tools/cli_mcap.h"
 #include "tools/cmd_run_artifacts.h"
 #include "tools/cmd_run_determinism.h"
-#include "tools/cli_mcap.h"
 #include "tools/cmd_run_seeds.h"
 
 namespace dsloc::cli {
@@ -89,7 +89,7 @@ Json ChecksJson(const std::vector<ExpectationResult>& checks) {
 
 Outcome RunOne(const std::string& path, const RunCliOptions& o, bool print) {
   const RunScenario s = LoadRunScenario(path);
-  PrepareOutputs({o.trace, o.junit}, SimScenarioFiles(s.sim));
+  PrepareOutputs({o.trace, o.junit, o.mcap.file}, SimScenarioFiles(s.sim));
   RunOptions ro;
   ro.seed = o.seed;
   if (o.no_status_switching) ro.status_switching = false;
@@ -206,7 +206,6 @@ int RunCommand(const RunCliOptions& o) {
   if (!o.mcap.file.empty() && files.size() != 1) {
     throw InputError("--mcap: give exactly one scenario");
   }
-  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {files.front(), o.trace, o.junit});
   bool all = true;
   Json json = Json::array();
   std::vector<JUnitSuite> suites;
@@ -259,9 +258,9 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
       "Write a JUnit XML report: a testsuite per scenario and seed, a testcase per expectation");
   CLI::Option* artifacts = sub->add_option(
       "--artifacts", o->artifacts,
-      "For every failing run write DIR/<scenario>_seed<N>/: trace.jsonl, run.mcap, clip.mp4 (H.264, the 10 s "
-      "before the first failed check) and README.txt (the command reproducing it, the failed "
-      "checks); passing runs write nothing");
+      "For every failing run write DIR/<scenario>_seed<N>/: trace.jsonl, run.mcap, clip.mp4 "
+      "(H.264, the 10 s before the first failed check) and README.txt (the command reproducing "
+      "it, the failed checks); passing runs write nothing");
   sub->add_flag("--no-status-switching", o->no_status_switching,
                 "Always update with RISF and publish the best sample (the paper's comparison)");
   sub->add_flag("--check-determinism", o->check_determinism,

@@ -29,9 +29,9 @@ struct SimOptions {
 };
 
 int RunSimCommand(const SimOptions& o) {
-  if (!o.mcap.file.empty()) CheckMcapPath(o.mcap.file, {o.scenario, o.trace});
+  PrepareOutputs({o.trace, o.mcap.file}, {o.scenario});  // before the file is read
   SimScenario s = LoadSimScenario(o.scenario);
-  PrepareOutputs({o.trace}, SimScenarioFiles(s));
+  PrepareOutputs({o.trace, o.mcap.file}, SimScenarioFiles(s));
   if (o.seed) s.config.seed = *o.seed;
   if (o.duration) {
     const std::string bad = DurationProblem(*o.duration, s.config.physics_hz);

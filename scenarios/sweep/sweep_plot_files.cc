@@ -30,8 +30,18 @@ PlotFiles WriteSweepPlot(const std::string& png, const SweepMeta& meta,
   const PlotScript script = SweepPlotScript(meta, rows, metric, stem);
   const std::vector<std::pair<std::string, fs::path>> outs = {
       {"png", files.png}, {"svg", files.svg}, {"gp", files.gp}, {"dat", files.dat}};
-  std::map<std::string, fs::path> temp;
-  for (const auto& [k, p] : outs) temp[k] = TempPathBeside(p);
+  // Symlinks are followed (the file they name is replaced); a device or FIFO is refused, since
+  // the plots are renamed into place.
+  std::map<std::string, fs::path> final_path, temp;
+  for (const auto& [k, p] : outs) {
+    const OutputTarget t = ResolveOutput(p.string());
+    if (t.direct) {
+      throw InputError("--plot " + png + ": cannot write " + p.string() +
+                       ": plots go to regular files, not a device or FIFO");
+    }
+    final_path[k] = t.path;
+    temp[k] = TempPathBeside(p);
+  }
   auto clean = [&temp] {
     std::error_code ec;
     for (const auto& kv : temp) fs::remove(kv.second, ec);
@@ -43,7 +53,7 @@ PlotFiles WriteSweepPlot(const std::string& png, const SweepMeta& meta,
                {{"dat", temp["dat"].filename().string()},
                 {"png", temp["png"].filename().string()},
                 {"svg", temp["svg"].filename().string()}});
-    for (const auto& [k, p] : outs) fs::rename(temp[k], p);
+    for (const auto& [k, p] : outs) fs::rename(temp[k], final_path[k]);
   } catch (...) {
     clean();
     throw;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -187,6 +188,14 @@ TEST(CliSweep, ReportPrintsATableAndWritesCsvAndPng) {
     EXPECT_THAT(e.path().filename().string(), Not(HasSubstr(".tmp"))) << "left behind";
   }
   EXPECT_EQ(RunCli("sweep report " + dir + "r.sqlite --plot " + dir + "r.jpg").exit_code, 2);
+  // A plot file that is a FIFO is refused and stays a FIFO; nothing else of that plot is written.
+  std::filesystem::remove(dir + "f.svg");
+  ASSERT_EQ(::mkfifo((dir + "f.svg").c_str(), 0600), 0);
+  const auto fifo = RunCli("sweep report " + dir + "r.sqlite --plot " + dir + "f.png");
+  EXPECT_EQ(fifo.exit_code, 2);
+  EXPECT_THAT(fifo.err, HasSubstr("not a device or FIFO"));
+  EXPECT_TRUE(std::filesystem::is_fifo(dir + "f.svg"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "f.png"));
   EXPECT_EQ(RunCli("sweep report " + dir + "none.sqlite").exit_code, 2);
   // The HTML report: one file, the plot inline, the spec, the commit, no network.
   const auto h = RunCli("sweep report " + dir + "r.sqlite --html " + dir + "r.html");

@@ -13,7 +13,16 @@
 namespace dsloc::mcap {
 
 Writer::Writer(const std::string& path, WriterOptions options)
-    : path_(path), tmp_(TempPathBeside(path)), options_(std::move(options)) {
+    : path_(path), options_(std::move(options)) {
+  // Symlinks are followed (the resolved file is replaced); a device or FIFO is refused: the
+  // file is built beside its target and renamed into place, which would replace the node.
+  const OutputTarget out = ResolveOutput(path);
+  if (out.direct) {
+    throw InputError("cannot write " + path +
+                     ": an MCAP file goes to a regular file, not a device or FIFO");
+  }
+  target_ = out.path;
+  tmp_ = TempPathBeside(target_);
   if (options_.chunk_size < 1024 || options_.chunk_size > (std::size_t{64} << 20)) {
     throw std::invalid_argument("MCAP chunk_size: expected 1 KiB to 64 MiB, got " +
                                 std::to_string(options_.chunk_size));
@@ -186,7 +195,7 @@ void Writer::Close() {
   out_.close();
   if (!out_) throw InputError(path_ + ": write failed");
   std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
+  std::filesystem::rename(tmp_, target_, ec);
   if (ec) throw InputError(path_ + ": cannot replace file: " + ec.message());
   closed_ = true;
 }

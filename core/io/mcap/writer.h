@@ -36,8 +36,8 @@ inline constexpr std::size_t kMaxMessageBytes = std::size_t{64} << 20;
 // Nothing depends on a clock: the same calls give the same bytes.
 class Writer {
  public:
-  // Throws InputError naming `path` when the temporary cannot be created, std::invalid_argument
-  // for a chunk_size outside its range.
+  // Throws InputError naming `path` when it is a device, FIFO or folder (symlinks are followed)
+  // or the temporary cannot be created, std::invalid_argument for a chunk_size outside its range.
   Writer(const std::string& path, WriterOptions options = {});
   ~Writer();
   Writer(const Writer&) = delete;
@@ -60,7 +60,8 @@ class Writer {
   void Emit(std::string_view bytes);
   void FlushChunk();
 
-  std::string path_;
+  std::string path_;              // as given, for messages
+  std::filesystem::path target_;  // the file renamed onto (symlinks resolved)
   std::filesystem::path tmp_;
   WriterOptions options_;
   std::ofstream out_;

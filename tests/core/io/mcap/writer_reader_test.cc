@@ -127,6 +127,21 @@ TEST(McapWriter, RejectsBadArguments) {
   EXPECT_THROW(w.Write(1, 0, "{}"), std::invalid_argument);
 }
 
+TEST(McapWriter, NeverReplacesADeviceAndWritesThroughASymlink) {
+  EXPECT_THROW(Writer("/dev/null"), InputError);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  const std::string dir = ::testing::TempDir();
+  const std::string target = dir + "mcap_link_target.mcap", link = dir + "mcap_link.mcap";
+  std::filesystem::remove(link);
+  std::filesystem::remove(target);
+  std::ofstream(target) << "old";
+  std::filesystem::create_symlink(target, link);
+  Writer w(link);
+  w.Close();
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(ReadMcapFile(target).messages.size(), 0u);
+}
+
 TEST(McapReader, NamesTheOffsetOfACorruption) {
   const std::string path = ::testing::TempDir() + "mcap_corrupt.mcap";
   const std::string good = WriteSample(path, Compression::kNone);
