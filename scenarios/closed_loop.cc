@@ -4,22 +4,43 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
-#include "core/common/random.h"
 #include "core/io/input_error.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/status/status_measures.h"
 #include "scenarios/behaviour_controller.h"
 #include "sim/simulation.h"
+#include "sim/trace.h"
 #include "sim/trace_format.h"
 
 namespace dsloc {
 namespace {
 
-void HashPose(Fnv1a& h, const Pose2& p) {
-  h.AddDouble(p.x);
-  h.AddDouble(p.y);
-  h.AddDouble(p.theta);
+// Everything the localizer decided on one scan, and the samples it holds after it.
+void HashStep(WordHash& h, const LocalizerStep& step, const SampleSet& samples) {
+  h.AddU64(step.marking.size());
+  for (const std::string& p : step.marking) h.AddString(p);
+  h.AddI64(static_cast<int>(step.update));
+  h.AddI64(static_cast<int>(step.behaviour));
+  h.AddI64(static_cast<int>(step.source));
+  h.AddBool(step.position.has_value());
+  if (step.position) HashPose(h, *step.position);
+  HashPose(h, step.best);
+  const StatusReport& s = step.status;
+  for (const double v :
+       {s.variance_m2, s.reliability_percent, s.corruption_percent, step.long_percent}) {
+    h.AddDouble(v);
+  }
+  for (const bool b : {s.polygonal, s.global, s.reliable, s.dynamic, step.respread}) h.AddBool(b);
+  h.AddBool(step.rival_ratio.has_value());
+  if (step.rival_ratio) h.AddDouble(*step.rival_ratio);
+  h.AddI64(step.samples);
+  h.AddU64(samples.size());
+  for (const Sample& x : samples) {
+    HashPose(h, x.pose);
+    h.AddDouble(x.weight);
+  }
 }
 
 // 1 per beam whose range error against `ref` exceeds `fraction` of the reference, as the
@@ -99,17 +120,20 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
   const Pose2 laser = config.robot.lasers.front().pose;
 
   RunResult result;
-  Fnv1a hash;
+  TraceHash hash;
   Twist command;
   const auto total =
       static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
+  hash.AddRun(config.seed, sim.physics_hz(), total);
   while (sim.tick() < total) {
     for (const KidnapEvent& k : scenario.kidnaps) {
       if (sim.tick() == std::llround(k.at * sim.physics_hz())) sim.robot().Teleport(k.to);
     }
     sim.Command(scenario.scripted_motion ? scenario.sim.motion.At(sim.time()) : command);
     const std::vector<ScanEvent> events = sim.Step();
+    hash.AddTick(sim);
     for (const ScanEvent& e : events) {
+      hash.AddScan(e);
       if (e.laser != 0) continue;  // the localizer uses the first laser
       LoopRecord r;
       r.tick = e.tick;
@@ -133,14 +157,12 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
       if (!result.first_p16 && r.step.source == PositionSource::kLocalizer) {
         result.first_p16 = r.time;
       }
-      hash.AddU64(static_cast<std::uint64_t>(r.tick));
-      for (const auto& p : r.step.marking) hash.AddString(p);
-      HashPose(hash, r.step.best);
-      HashPose(hash, r.truth);
-      HashPose(hash, r.odometry);
-      if (r.step.position) HashPose(hash, *r.step.position);
+      HashStep(hash.words(), r.step, localizer.samples());
       if (!scenario.scripted_motion) {
         command = behaviour.Command(r.step, e.scan.scan, laser, r.time);
+        hash.words().AddDouble(command.vx);
+        hash.words().AddDouble(command.vy);
+        hash.words().AddDouble(command.w);
       }
       if (options.record_samples) {
         r.samples = localizer.samples();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/trace.h"
 
@@ -16,12 +17,15 @@ SimRunSummary RunSim(const SimScenario& scenario, const TraceSink& sink,
   TraceHash hash;
   const auto total_ticks =
       static_cast<std::int64_t>(std::llround(scenario.duration * sim.physics_hz()));
+  hash.AddRun(scenario.config.seed, sim.physics_hz(), total_ticks);
   const auto& lasers = scenario.config.robot.lasers;
   while (sim.tick() < total_ticks) {
     sim.Command(scenario.motion.At(sim.time()));
-    for (const ScanEvent& e : sim.Step()) {
+    const std::vector<ScanEvent> events = sim.Step();
+    hash.AddTick(sim);
+    for (const ScanEvent& e : events) {
       const int people = sim.crowd().ActiveCount();
-      hash.Add(e, people);
+      hash.AddScan(e);
       ++out.scans;
       out.pedestrian_hits += e.scan.stats.pedestrian_hits;
       if (sink)

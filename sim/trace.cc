@@ -2,7 +2,10 @@
 // Source: dsloc determinism rules; nlohmann-json.
 #include "sim/trace.h"
 
+#include <box2d/box2d.h>
+
 #include <cstdio>
+#include <vector>
 
 #include "sim/trace_format.h"
 
@@ -14,16 +17,59 @@ std::string HexDigest(std::uint64_t v) {
   return buf;
 }
 
-void TraceHash::Add(const ScanEvent& e, int pedestrians) {
-  h_.AddU64(static_cast<std::uint64_t>(e.tick));
-  h_.AddU64(static_cast<std::uint64_t>(e.laser));
-  for (const Pose2& p : {e.true_pose, e.odometry_pose}) {
-    h_.AddDouble(p.x);
-    h_.AddDouble(p.y);
-    h_.AddDouble(p.theta);
+void HashPose(WordHash& h, const Pose2& p) {
+  h.AddDouble(p.x);
+  h.AddDouble(p.y);
+  h.AddDouble(p.theta);
+}
+
+void TraceHash::AddRun(std::uint64_t seed, int physics_hz, std::int64_t total_ticks) {
+  h_.AddU64(seed);
+  h_.AddI64(physics_hz);
+  h_.AddI64(total_ticks);
+}
+
+void TraceHash::AddTick(const Simulation& sim) {
+  h_.AddI64(sim.tick());
+  const RobotBody& robot = sim.robot();
+  HashPose(h_, robot.TruePose());
+  const b2Vec2 v = robot.body()->GetLinearVelocity();
+  h_.AddDouble(v.x);
+  h_.AddDouble(v.y);
+  h_.AddDouble(robot.body()->GetAngularVelocity());
+  HashPose(h_, robot.OdometryPose());
+  const Twist& c = robot.CommandedTwist();
+  h_.AddDouble(c.vx);
+  h_.AddDouble(c.vy);
+  h_.AddDouble(c.w);
+  const std::vector<PedestrianState> walkers = sim.crowd().States();
+  h_.AddU64(walkers.size());
+  for (const PedestrianState& w : walkers) {
+    h_.AddI64(w.id);
+    h_.AddDouble(w.position.x);
+    h_.AddDouble(w.position.y);
+    h_.AddDouble(w.velocity.x);
+    h_.AddDouble(w.velocity.y);
+    h_.AddDouble(w.heading);
+    h_.AddDouble(w.radius);
+    h_.AddBool(w.gathering);
   }
-  for (double r : e.scan.scan.ranges) h_.AddDouble(r);
-  h_.AddU64(static_cast<std::uint64_t>(pedestrians));
+}
+
+void TraceHash::AddScan(const ScanEvent& e) {
+  h_.AddI64(e.tick);
+  h_.AddI64(e.laser);
+  HashPose(h_, e.true_pose);
+  HashPose(h_, e.odometry_pose);
+  const LaserScan& scan = e.scan.scan;
+  h_.AddDouble(scan.angle_min);
+  h_.AddDouble(scan.angle_increment);
+  h_.AddDouble(scan.range_min);
+  h_.AddDouble(scan.range_max);
+  h_.AddU64(scan.ranges.size());
+  for (const double r : scan.ranges) h_.AddDouble(r);
+  h_.AddI64(e.scan.stats.pedestrian_hits);
+  h_.AddI64(e.scan.stats.robot_hits);
 }
 
 std::string TraceHash::Hex() const { return HexDigest(Digest()); }

@@ -1,2 +1,2 @@
-# Poses, twists, laser scans, seeded random streams, weight normalisation, trajectory error.
-dsloc_library(dsloc_common SOURCES random.cc weights.cc)
+# Poses, twists, laser scans, seeded random streams, weight normalisation, trajectory error, word hash.
+dsloc_library(dsloc_common SOURCES random.cc weights.cc word_hash.cc)

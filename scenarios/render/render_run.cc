@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "sim/render/sim_frame_recorder.h"
 #include "sim/trace.h"
@@ -48,6 +49,7 @@ FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule&
   const int hz = sim.physics_hz();
   TraceHash hash;
   const auto total_ticks = static_cast<std::int64_t>(std::llround(scenario.duration * hz));
+  hash.AddRun(scenario.config.seed, hz, total_ticks);
   SimFrameRecorder recorder(sim.world(), scenario.config.robot, scenario.config.seed,
                             std::filesystem::path(scenario.file).filename().string());
   auto frame_tick = [&](std::int64_t k) {
@@ -67,8 +69,10 @@ FramedRunSummary RunWithFrames(const SimScenario& scenario, const FrameSchedule&
   while (sim.tick() < total_ticks) {
     if ((schedule.only_at || schedule.stop_after_last) && out.frames >= schedule.frames) break;
     sim.Command(scenario.motion.At(sim.time()));
-    for (const ScanEvent& e : sim.Step()) {
-      hash.Add(e, sim.crowd().ActiveCount());
+    const std::vector<ScanEvent> events = sim.Step();
+    hash.AddTick(sim);
+    for (const ScanEvent& e : events) {
+      hash.AddScan(e);
       recorder.OnScan(e);
     }
     emit();

@@ -71,21 +71,21 @@ TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
-    Golden{"paper/fig6_global_to_local.yaml", 1, "5506dc17d051268a"},
-    Golden{"paper/fig6_global_to_local.yaml", 2, "b733c5305dcd1cb4"},
-    Golden{"paper/fig6_global_to_local.yaml", 3, "d75ad51e0e0f0d6c"},
-    Golden{"paper/fig8_crowd.yaml", 1, "d66f4df5a8b2ffe4"},
-    Golden{"paper/fig8_crowd.yaml", 2, "56a14d44af16ced4"},
-    Golden{"paper/fig8_crowd.yaml", 3, "d58e249923d36a2e"},
-    Golden{"paper/kidnapped.yaml", 1, "a8c97b3ba470e630"},
-    Golden{"paper/kidnapped.yaml", 2, "3d60dc597687d185"},
-    Golden{"paper/kidnapped.yaml", 3, "889e992e15c049f2"},
-    Golden{"paper/polygonal_office.yaml", 1, "aa049102d5a623e2"},
-    Golden{"paper/polygonal_office.yaml", 2, "64d4b982071479a6"},
-    Golden{"paper/polygonal_office.yaml", 3, "6a00e480fca6c129"},
-    Golden{"paper/psr2_delivery.yaml", 1, "abd74ebf76027e74"},
-    Golden{"paper/psr2_delivery.yaml", 2, "b947fe476f39ae1e"},
-    Golden{"paper/psr2_delivery.yaml", 3, "af5df5de40e0b6e8"}));
+    Golden{"paper/fig6_global_to_local.yaml", 1, "72c2f37340e31b81"},
+    Golden{"paper/fig6_global_to_local.yaml", 2, "eb97876d5f881394"},
+    Golden{"paper/fig6_global_to_local.yaml", 3, "06025a6111e9435f"},
+    Golden{"paper/fig8_crowd.yaml", 1, "cde751ecdbea657c"},
+    Golden{"paper/fig8_crowd.yaml", 2, "955c5b7d6cc679f3"},
+    Golden{"paper/fig8_crowd.yaml", 3, "7acc6ca4d91b0f75"},
+    Golden{"paper/kidnapped.yaml", 1, "9d016b6ea7ccc0b6"},
+    Golden{"paper/kidnapped.yaml", 2, "1d25878029726700"},
+    Golden{"paper/kidnapped.yaml", 3, "09c06991e02992d0"},
+    Golden{"paper/polygonal_office.yaml", 1, "34e3fe018853441c"},
+    Golden{"paper/polygonal_office.yaml", 2, "8699ad2faab82da5"},
+    Golden{"paper/polygonal_office.yaml", 3, "ab00a61e2d03b1fd"},
+    Golden{"paper/psr2_delivery.yaml", 1, "dccb5b8367c4dfbd"},
+    Golden{"paper/psr2_delivery.yaml", 2, "b846be7fe7b3af98"},
+    Golden{"paper/psr2_delivery.yaml", 3, "99b4c8002c652ecb"}));
 // clang-format on
 
 class SimGolden : public ::testing::TestWithParam<Golden> {};
@@ -100,12 +100,12 @@ TEST_P(SimGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Sim, SimGolden, ::testing::Values(
-    Golden{"examples/hall_walk.yaml", 1, "af431000fab9b2cc"},
-    Golden{"examples/hall_walk.yaml", 2, "b15655b19c1abee3"},
-    Golden{"examples/hall_walk.yaml", 3, "e1a52e65a52f770a"},
-    Golden{"mapping/fig5_map_building.yaml", 1, "d6a78e5e5be016f8"},
-    Golden{"mapping/fig5_map_building.yaml", 2, "55743cdc44cc423b"},
-    Golden{"mapping/fig5_map_building.yaml", 3, "0c6c90e8ee9ee720"}));
+    Golden{"examples/hall_walk.yaml", 1, "b33fe0fc82b91fb3"},
+    Golden{"examples/hall_walk.yaml", 2, "e16384d84a4f66e8"},
+    Golden{"examples/hall_walk.yaml", 3, "2f97cc4ab409952b"},
+    Golden{"mapping/fig5_map_building.yaml", 1, "e39da125065a53dd"},
+    Golden{"mapping/fig5_map_building.yaml", 2, "ab7d87f842a5f5f3"},
+    Golden{"mapping/fig5_map_building.yaml", 3, "514e78156b45460d"}));
 // clang-format on
 
 // The Fig. 5 map built by scan registration (and from odometry alone): the PGM's bytes.
