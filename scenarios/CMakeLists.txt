@@ -12,6 +12,7 @@ target_sources(dsloc_scenarios PRIVATE
   determinism_check.cc
   expectations.cc
   expectations_reader.cc
+  fault_event_reader.cc
   junit_report.cc
   log_replay.cc
   map_build.cc
@@ -21,6 +22,7 @@ target_sources(dsloc_scenarios PRIVATE
   run_scenario.cc
   seed_list.cc
   seed_runs.cc
+  sensor_faults.cc
   sim_run.cc
   sim_scenario.cc
   yaml_patch.cc

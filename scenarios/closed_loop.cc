@@ -10,6 +10,7 @@
 #include "core/io/petri_net_yaml.h"
 #include "core/status/status_measures.h"
 #include "scenarios/behaviour_controller.h"
+#include "scenarios/sensor_faults.h"
 #include "sim/simulation.h"
 #include "sim/trace_format.h"
 
@@ -101,6 +102,7 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
   RunResult result;
   Fnv1a hash;
   Twist command;
+  SensorFaults faults(scenario.faults, sim.physics_hz(), config.seed);
   const auto total =
       static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
   while (sim.tick() < total) {
@@ -109,8 +111,15 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
     }
     sim.Command(scenario.scripted_motion ? scenario.sim.motion.At(sim.time()) : command);
     const std::vector<ScanEvent> events = sim.Step();
+    std::vector<ScanEvent> delivered;  // what reaches the localizer: the first laser's scans
     for (const ScanEvent& e : events) {
-      if (e.laser != 0) continue;  // the localizer uses the first laser
+      if (e.laser == 0) delivered.push_back(e);
+    }
+    if (!faults.empty()) {
+      const Pose2 odometry = faults.Odometry(sim.tick(), sim.robot().OdometryPose());
+      delivered = faults.Deliver(sim.tick(), delivered, sim.robot().TruePose(), odometry);
+    }
+    for (const ScanEvent& e : delivered) {
       LoopRecord r;
       r.tick = e.tick;
       r.time = sim.time();

@@ -92,6 +92,29 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& e,
     if (r.pass) r.detail = std::to_string(e.markings.size()) + " markings in order";
     out.push_back(r);
   }
+  for (const MarkingExpectation& x : e.throughout) {
+    ExpectationResult r{FormatMarking(x.places) + " throughout [" + FormatFixed(x.from) + ", " +
+                            FormatFixed(x.until) + "] s",
+                        true, ""};
+    int inside = 0;
+    for (const UpdateRecord& u : records) {
+      if (u.time < x.from || u.time > x.until) continue;
+      ++inside;
+      if (!Contains(u.marking, x.places)) {
+        r.pass = false;
+        r.detail = "left at " + FormatFixed(u.time) + " s for " + FormatMarking(u.marking);
+        r.failed_at_s = u.time;
+        break;
+      }
+    }
+    if (r.pass && inside == 0) {
+      r.pass = false;
+      r.detail = "no update in the window";
+      r.failed_at_s = x.until;
+    }
+    if (r.pass) r.detail = "held on " + std::to_string(inside) + " updates";
+    out.push_back(r);
+  }
   if (!e.never.empty()) {
     ExpectationResult r{"never " + FormatMarking(e.never), true, ""};
     int hits = 0;

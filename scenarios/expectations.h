@@ -36,6 +36,9 @@ struct PublishedErrorBounds {
 struct Expectations {
   std::vector<MarkingExpectation> markings;
   std::vector<std::string> never;  // places no update of the run may mark (e.g. P17: unknown)
+  // `throughout:` every update inside each entry's window marks all its places (and there is at
+  // least one update there); `stay` is unused.
+  std::vector<MarkingExpectation> throughout;
   std::optional<double> final_error_below;      // m, published position vs truth at the end
   std::optional<double> final_angle_below_deg;  // deg
   std::optional<double> max_error_below;        // m, over [error_from, error_until]

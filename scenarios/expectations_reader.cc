@@ -75,6 +75,20 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     entry.Finish();
     e.markings.push_back(x);
   }
+  for (YamlMap entry : m.MapList("throughout")) {
+    MarkingExpectation x;
+    x.where = entry.Where("places");
+    x.places = entry.Strings("places", 1);
+    for (const std::string& p : x.places) {
+      if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
+        entry.Fail("places", "places of the localization net (P1..P17); '" + p + "' is not one");
+      }
+    }
+    if (!entry.Has("window")) entry.Numbers("window", 2);  // required: the error names the key
+    ReadWindow(entry, x.from, x.until, duration);
+    entry.Finish();
+    e.throughout.push_back(x);
+  }
   if (m.Has("never")) {
     e.never = m.Strings("never", 1);
     for (const std::string& p : e.never) {

@@ -154,6 +154,7 @@ RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch)
     e.Finish();
     s.kidnaps.push_back(k);
   }
+  s.faults = ReadFaults(m, s.sim.duration, s.sim.config.physics_hz);
   if (m.Has("expect")) {
     const LoadedPetriNet net = LoadLocalizationNet();
     std::vector<std::string> places;
@@ -168,7 +169,7 @@ RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch)
     }
     s.expect = ReadExpectations(m.Map("expect"), places, categories, s.sim.duration);
     const Expectations& x = s.expect;
-    const bool none = x.markings.empty() && x.never.empty() && !x.final_error_below &&
+    const bool none = x.markings.empty() && x.never.empty() && x.throughout.empty() && !x.final_error_below &&
                       !x.final_angle_below_deg && !x.max_error_below && !x.converge_before &&
                       !x.goals_reached_at_least && x.measures.empty() && !x.beats_always_update &&
                       !x.published_error && !m.Map("expect").Has("not_worse_than_always_update");

@@ -8,6 +8,7 @@
 
 #include "core/localizer/localizer_params.h"
 #include "scenarios/expectations.h"
+#include "scenarios/fault_event.h"
 #include "scenarios/sim_scenario.h"
 #include "scenarios/yaml_patch.h"
 
@@ -38,6 +39,7 @@ struct RunScenario {
   BehaviourSpec behaviour;
   bool scripted_motion = false;  // `motion:` given: the script drives, not the behaviours
   std::vector<KidnapEvent> kidnaps;
+  std::vector<FaultEvent> faults;  // `faults:`, applied between the simulator and the localizer
   Expectations expect;
   // Set when the `expect:` block checks nothing (`published_error: off` alone): `dsloc run`
   // refuses it (RequireExpectations); other tools (render) may still run it. Without an

@@ -171,6 +171,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // sample as reference would call every scene dynamic and stop the global search for good.
   // The scan's Hough lines feed only the polygonal test and ASF, and both need a feature map:
   // without one the (costly) transform is skipped.
+  // Beyond the paper: a scan without a usable beam measures nothing (LOCALIZER.md, Blind scans).
+  const bool blind = UsableBeams(scan) == 0;
   Observation full{scan, FanOf(scan), {}};
   if (features_) full.lines = ExtractScanLines(scan, params_.hough);
   const double res_deg = std::abs(scan.angle_increment) * 180.0 / std::numbers::pi;
@@ -184,7 +186,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     corruption = CorruptionPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
   }
   step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);
-  FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
+  if (blind) step.status.dynamic = true;
+  if (!blind) FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
   FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
 
@@ -194,6 +197,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
                                          : SensorUpdate::kSkip;
   if (!params_.status_switching) step.update = SensorUpdate::kRisf;
   if (step.update == SensorUpdate::kRisfAsf && !risf_asf_) step.update = SensorUpdate::kRisf;
+  if (blind) step.update = SensorUpdate::kSkip;
   bool updated = false;
   if (step.update != SensorUpdate::kSkip && DueForUpdate(odometry)) {
     const Observation obs = UpdateObservation(full, params_.update_beams);
@@ -243,7 +247,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       ResetConfirmation();
     }
     if (a.enabled && params_.status_switching && !confirmed_ && !step.status.global &&
-        !UniqueEstimate(scan, step.best, updated, step)) {
+        (blind || !UniqueEstimate(scan, step.best, updated, step))) {
       step.status.global = true;  // another place explains the scan as well: not yet local
     }
     FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
@@ -260,7 +264,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   const LostEvidence evidence{Marked(places_.local), Marked(places_.unreliable),
                               Marked(places_.static_scene), Marked(places_.skip),
                               step.long_percent};
-  if (lost_.Observe(evidence)) {
+  if (!blind && lost_.Observe(evidence)) {
     Respread(UpdateObservation(full, params_.update_beams));
     step.respread = true;
     measure_after_update();

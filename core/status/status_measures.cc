@@ -82,6 +82,14 @@ LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref
   return out;
 }
 
+int UsableBeams(const LaserScan& scan) {
+  int n = 0;
+  for (std::size_t j = 0; j < scan.ranges.size(); ++j) {
+    n += scan.ranges[j] == kNoReturn || scan.IsValid(j) ? 1 : 0;
+  }
+  return n;
+}
+
 double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction) {
   int usable = 0, longer = 0;
   for (std::size_t j = 0; j < scan.ranges.size() && j < ref.size(); ++j) {

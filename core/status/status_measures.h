@@ -55,6 +55,9 @@ StatusReport EvaluateStatus(double variance_m2, double reliability_percent,
 // nothing about reliability or corruption.
 LaserScan InformativeBeams(const LaserScan& scan, const std::vector<double>& ref);
 
+// Beams that are sensor elements: a valid reading or no return (not NaN, not below range_min).
+int UsableBeams(const LaserScan& scan);
+
 // Percent of the usable beams that read more than `fraction` longer than the reference (no
 // return compared as range_max). Unmodelled obstacles cannot cause these (dsloc's lost test).
 double LongerPercent(const LaserScan& scan, const std::vector<double>& ref, double fraction);

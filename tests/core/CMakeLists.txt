@@ -24,6 +24,7 @@ dsloc_add_test(dsloc_core_tests
 dsloc_add_test(dsloc_localizer_tests
   SOURCES
     localizer/ambiguity_check_test.cc
+    localizer/blind_scan_test.cc
     localizer/central_claim_test.cc
     localizer/discrete_status_localizer_test.cc
     localizer/localizer_keys_test.cc

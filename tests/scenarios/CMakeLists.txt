@@ -3,6 +3,7 @@ dsloc_add_test(dsloc_scenarios_tests
     checked_run_test.cc
     determinism_check_test.cc
     expectations_test.cc
+    fault_event_test.cc
     junit_report_test.cc
     kidnap_event_test.cc
     localization_block_test.cc
@@ -11,6 +12,7 @@ dsloc_add_test(dsloc_scenarios_tests
     run_metrics_test.cc
     seed_list_test.cc
     seed_runs_test.cc
+    sensor_faults_test.cc
     sim_run_test.cc
     sim_scenario_test.cc
   LIBS dsloc_scenarios pugixml::pugixml)
@@ -54,6 +56,31 @@ foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygo
            COMMAND dsloc run scenarios/paper/${name}.yaml --seeds 1-100 --jobs 2 --min-pass ${bar}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
+endforeach()
+
+# Fault injection (scenarios/faults/): each scenario on its default seed, and on seeds 1-100 with
+# the bar of 95 (labelled `long`).
+file(GLOB dsloc_fault_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/faults/*.yaml)
+foreach(scenario IN LISTS dsloc_fault_scenarios)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME scenario.faults.${name} COMMAND dsloc run ${scenario}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.faults.${name} PROPERTIES LABELS scenario TIMEOUT 600)
+  add_test(NAME scenario.fault_seeds.${name}
+           COMMAND dsloc run ${scenario} --seeds 1-100 --jobs 2 --min-pass 95
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.fault_seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
+endforeach()
+
+# Faults the localizer does not survive yet (scenarios/faults/unsurvived/): each CTest passes while
+# the run completes and its published-error check fails; the day the localizer publishes no wrong
+# pose there it turns red: then move the scenario to scenarios/faults/.
+foreach(name IN ITEMS odometry_slip frozen_encoder)
+  add_test(NAME scenario.faults_unsurvived.${name}
+           COMMAND dsloc run scenarios/faults/unsurvived/${name}.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.faults_unsurvived.${name} PROPERTIES LABELS scenario TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "FAIL published pose error")
 endforeach()
 
 # The sweep library (scenarios/sweep/).

@@ -172,7 +172,7 @@ TEST(BadInputTable, HasAtLeast150UniqueRowsInEveryClass) {
   }
   EXPECT_GE(all.size(), 150u);
   for (const char* cls : {"output", "cap", "seed", "placement", "schedule", "robot", "world",
-                          "carmen", "file", "yaml", "map_server"}) {
+                          "carmen", "file", "yaml", "map_server", "fault"}) {
     EXPECT_GE(per_class[cls], 3) << cls;
   }
 }

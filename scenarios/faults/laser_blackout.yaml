@@ -1,0 +1,38 @@
+# Laser blackout: Jinny tracks its path up the hall from a known start; from 15 s to 20 s no scan
+# reaches the localizer. It predicts only (a blind scan: core/LOCALIZER.md), so the net skips the
+# update (P11) and publishes dead reckoning (P15) for the whole span while the robot keeps going,
+# and the localizer's pose (P16) returns within 3 s of the first scan after it. The position is
+# never unknown (P17) and never more than 0.5 m off, dead reckoning included.
+world: ../../sim/worlds/exhibition_hall.yaml
+robot: ../../robots/jinny.yaml
+start: [4.0, 6.5, 90]
+seed: 1
+duration: 40
+localization:
+  initial_pose: known
+  # kidnapped.yaml's settings: a robot that does get lost searches the hall as fig6 does.
+  motion_noise: [0.1, 0.1, 0.1, 0.1]
+  roughening_xy: 0.01
+  roughening_deg: 0.3
+  unreliable_roughening: 8
+  resample_ess_fraction: 0.3
+  lost_after_updates: 25
+  augmented_alpha_slow: 0.01
+  augmented_alpha_fast: 0.2
+  spread_candidates: 20
+behaviour:
+  goals: [[4.2, 27.9], [5.0, 8.0]]
+  speed: 0.5
+  explore_speed: 0.4
+faults:
+  - {kind: laser_blackout, from: 15, until: 20}
+expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
+  markings:
+    - {places: [P5, P7, P12, P16], window: [0, 15]}
+    - {places: [P11, P15], window: [15, 15.2]}
+    - {places: [P5, P7, P12, P16], window: [20, 23]}
+  throughout:
+    - {places: [P5, P11, P12, P15], window: [15, 19.95]}
+  never: [P17]
+  pose_error: {max_below: 0.5, window: [0, 40]}
