@@ -169,10 +169,11 @@ RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch)
     }
     s.expect = ReadExpectations(m.Map("expect"), places, categories, s.sim.duration);
     const Expectations& x = s.expect;
-    const bool none = x.markings.empty() && x.never.empty() && x.throughout.empty() && !x.final_error_below &&
-                      !x.final_angle_below_deg && !x.max_error_below && !x.converge_before &&
-                      !x.goals_reached_at_least && x.measures.empty() && !x.beats_always_update &&
-                      !x.published_error && !m.Map("expect").Has("not_worse_than_always_update");
+    const bool none = x.markings.empty() && x.never.empty() && x.throughout.empty() &&
+                      !x.final_error_below && !x.final_angle_below_deg && !x.max_error_below &&
+                      !x.converge_before && !x.goals_reached_at_least && x.measures.empty() &&
+                      !x.beats_always_update && !x.published_error &&
+                      !m.Map("expect").Has("not_worse_than_always_update");
     if (none) s.no_expectations = m.Where("expect") + ": expected at least one check, got none";
   } else {
     s.expect.published_error = PublishedErrorBounds{};  // on by default, as under `expect:`
