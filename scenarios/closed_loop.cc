@@ -10,6 +10,7 @@
 #include "core/io/petri_net_yaml.h"
 #include "core/status/status_measures.h"
 #include "scenarios/behaviour_controller.h"
+#include "scenarios/sensor_faults.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
 #include "sim/trace_format.h"
@@ -122,6 +123,7 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
   RunResult result;
   TraceHash hash;
   Twist command;
+  SensorFaults faults(scenario.faults, sim.physics_hz(), config.seed);
   const auto total =
       static_cast<std::int64_t>(std::llround(scenario.sim.duration * sim.physics_hz()));
   hash.AddRun(config.seed, sim.physics_hz(), total);
@@ -132,9 +134,17 @@ RunResult RunClosedLoop(const RunScenario& scenario, const RunOptions& options) 
     sim.Command(scenario.scripted_motion ? scenario.sim.motion.At(sim.time()) : command);
     const std::vector<ScanEvent> events = sim.Step();
     hash.AddTick(sim);
+    std::vector<ScanEvent> delivered;  // what reaches the localizer: the first laser's scans
     for (const ScanEvent& e : events) {
       hash.AddScan(e);
-      if (e.laser != 0) continue;  // the localizer uses the first laser
+      if (e.laser == 0) delivered.push_back(e);
+    }
+    if (!faults.empty()) {
+      const Pose2 odometry = faults.Odometry(sim.tick(), sim.robot().OdometryPose());
+      delivered = faults.Deliver(sim.tick(), delivered, sim.robot().TruePose(), odometry);
+    }
+    for (const ScanEvent& e : delivered) {
+      hash.AddScan(e);  // as delivered: faults change the ranges, the odometry and the timing
       LoopRecord r;
       r.tick = e.tick;
       r.time = sim.time();
