@@ -15,6 +15,8 @@ endif()
 option(DSLOC_WERROR "Treat compiler warnings as errors" OFF)
 option(DSLOC_BUILD_TESTS "Build the unit tests" ON)
 option(DSLOC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DSLOC_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs -fsanitize=fuzzer: clang)"
+       OFF)
 set(DSLOC_DATASETS_DIR "${CMAKE_SOURCE_DIR}/../shared/datasets" CACHE PATH
     "Folder holding carmen/*.log.gz; tests that need it report a skip when it is missing")
 

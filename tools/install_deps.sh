@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev graphviz
   libzstd-dev
   gnuplot-nox
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

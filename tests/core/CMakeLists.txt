@@ -1,5 +1,5 @@
 # Unit tests of core/, mirroring its folders; one program for the algorithm libraries.
-dsloc_add_test(dsloc_core_tests
+dsloc_add_test(dsloc_core_tests SANITIZE
   SOURCES
     common/pose2_test.cc
     common/random_test.cc
@@ -21,7 +21,7 @@ dsloc_add_test(dsloc_core_tests
   LIBS dsloc_core)
 
 # The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
-dsloc_add_test(dsloc_localizer_tests
+dsloc_add_test(dsloc_localizer_tests SANITIZE
   SOURCES
     localizer/ambiguity_check_test.cc
     localizer/central_claim_test.cc
@@ -31,7 +31,7 @@ dsloc_add_test(dsloc_localizer_tests
     localizer/lost_detector_test.cc
   LIBS dsloc_core dsloc_core_io)
 
-dsloc_add_test(dsloc_map_building_tests
+dsloc_add_test(dsloc_map_building_tests SANITIZE
   SOURCES
     mapping/certainty_tiles_test.cc
     mapping/himm_test.cc

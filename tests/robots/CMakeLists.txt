@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_robots_tests
+dsloc_add_test(dsloc_robots_tests SANITIZE
   SOURCES
     drive_kinematics_test.cc
     robot_yaml_test.cc

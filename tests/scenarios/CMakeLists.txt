@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_scenarios_tests
+dsloc_add_test(dsloc_scenarios_tests SANITIZE
   SOURCES
     checked_run_test.cc
     determinism_check_test.cc
@@ -57,7 +57,7 @@ foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygo
 endforeach()
 
 # The sweep library (scenarios/sweep/).
-dsloc_add_test(dsloc_sweep_tests SOURCES sweep_refine_test.cc sweep_spec_test.cc LIBS dsloc_sweep)
+dsloc_add_test(dsloc_sweep_tests SANITIZE SOURCES sweep_refine_test.cc sweep_spec_test.cc LIBS dsloc_sweep)
 
 add_subdirectory(render)
 add_subdirectory(artifacts)

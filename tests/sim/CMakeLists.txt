@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_sim_tests
+dsloc_add_test(dsloc_sim_tests SANITIZE
   SOURCES
     crowd_test.cc
     lrf_test.cc

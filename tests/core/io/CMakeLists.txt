@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_core_io_tests
+dsloc_add_test(dsloc_core_io_tests SANITIZE
   SOURCES
     atomic_file_test.cc
     feature_map_io_test.cc
@@ -8,9 +8,9 @@ dsloc_add_test(dsloc_core_io_tests
     petri_net_yaml_test.cc
     yaml_map_test.cc
   LIBS dsloc_core_io pugixml::pugixml)
-dsloc_add_test(dsloc_carmen_log_tests
+dsloc_add_test(dsloc_carmen_log_tests SANITIZE
   SOURCES carmen_log_test.cc
   LIBS dsloc_core_io ZLIB::ZLIB)
-dsloc_add_test(dsloc_mcap_tests
+dsloc_add_test(dsloc_mcap_tests SANITIZE
   SOURCES mcap/writer_reader_test.cc
   LIBS dsloc_mcap)

@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_petri_tests
+dsloc_add_test(dsloc_petri_tests SANITIZE
   SOURCES
     firing_test.cc
     localization_net_test.cc

@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_planning_tests
+dsloc_add_test(dsloc_planning_tests SANITIZE
   SOURCES
     grid_planner_test.cc
     path_follower_test.cc
