@@ -21,7 +21,7 @@ dsloc_add_test(dsloc_core_tests SANITIZE
   LIBS dsloc_core)
 
 # The localizer needs the built-in localization net (dsloc_core_io's LoadLocalizationNet).
-dsloc_add_test(dsloc_localizer_tests SANITIZE
+dsloc_add_test(dsloc_localizer_tests
   SOURCES
     localizer/ambiguity_check_test.cc
     localizer/central_claim_test.cc

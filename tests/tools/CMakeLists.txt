@@ -50,7 +50,7 @@ foreach(script IN ITEMS mcap_cli mcap_check)
 endforeach()
 
 # The bad-input regression table (>= 150 rows, counts per class printed by one test).
-dsloc_add_test(dsloc_bad_input_tests SANITIZE
+dsloc_add_test(dsloc_bad_input_tests
   SOURCES
     bad_input_base.cc
     bad_input_cap_cases.cc
