@@ -1,4 +1,4 @@
-dsloc_add_test(dsloc_scenarios_tests
+dsloc_add_test(dsloc_scenarios_tests SANITIZE
   SOURCES
     checked_run_test.cc
     determinism_check_test.cc
