@@ -1,5 +1,5 @@
 # Unit tests of core/, mirroring its folders; one program for the algorithm libraries.
-dsloc_add_test(dsloc_core_tests
+dsloc_add_test(dsloc_core_tests SANITIZE
   SOURCES
     common/pose2_test.cc
     common/random_test.cc
@@ -33,7 +33,7 @@ dsloc_add_test(dsloc_localizer_tests
     localizer/lost_detector_test.cc
   LIBS dsloc_core dsloc_core_io)
 
-dsloc_add_test(dsloc_map_building_tests
+dsloc_add_test(dsloc_map_building_tests SANITIZE
   SOURCES
     mapping/certainty_tiles_test.cc
     mapping/himm_test.cc
