@@ -17,8 +17,10 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   LoadedPetriNet net = LoadLocalizationNet();
   LocalizerParams params = options.params;
   params.laser_in_base = src.laser_mount;
+  std::optional<Pose2> start;
+  if (options.initial_pose_known && !src.reference.empty()) start = src.reference.front();
   DiscreteStatusLocalizer loc(map, features, std::move(net.net), std::move(net.initial), params,
-                              options.seed);
+                              options.seed, start);
   ReplayResult out;
   out.scans = src.inputs.size();
   std::vector<Pose2> est, ref, est16, ref16;  // after the first P16; while in P16

@@ -1,6 +1,7 @@
 // Replays a recorded (odometry, scan) sequence through the discrete-status localizer from an
-// unknown start, on a given map, and measures the estimate against the reference poses.
-// Source: Lee & Chung (2006) Sec. III (global localization to tracking); core/LOCALIZER.md.
+// unknown (or the first reference) start, on a given map, and measures the estimate against the
+// reference poses. Source: Lee & Chung (2006) Sec. III (global localization to tracking);
+// core/LOCALIZER.md.
 #pragma once
 
 #include <cstddef>
@@ -39,6 +40,8 @@ struct ReplayResult {
 struct ReplayOptions {
   LocalizerParams params;  // laser_in_base is taken from the source
   bool features = false;   // extract a feature map from `map` (ASF, P1/P9)
+  // Start around the source's first reference pose (t14 -> P14) instead of uniform (P17).
+  bool initial_pose_known = false;
   std::uint64_t seed = 1;
   // Called after every 100th scan with (scans done, scans in the source).
   std::function<void(std::size_t done, std::size_t total)> progress;

@@ -45,17 +45,18 @@ MapSource FromSim(const std::string& path) {
   return out;
 }
 
-MapSource FromLog(const std::string& path, bool skip_malformed) {
-  CarmenReadOptions opt;
-  opt.skip_malformed = skip_malformed;
+MapSource FromLog(const std::string& path, const CarmenReadOptions& opt) {
   const CarmenLog log = ReadCarmenLog(path, opt);
   if (log.scans.empty()) throw InputError(path + ": no laser scans in the log");
   MapSource out;
   out.drive = kCarmenLogDrive;
   out.skipped_lines = log.skipped_lines;
+  out.laser_mount = log.laser_mount;
+  out.log_report = log.report;
+  const Pose2 mount_inverse = log.laser_mount.Inverse();
   for (const CarmenScan& s : log.scans) {
     out.inputs.push_back({s.odometry, s.scan});
-    out.reference.push_back(s.laser_pose);
+    out.reference.push_back(s.laser_pose * mount_inverse);
     out.times.push_back(s.timestamp - log.scans.front().timestamp);
   }
   return out;
@@ -63,9 +64,15 @@ MapSource FromLog(const std::string& path, bool skip_malformed) {
 
 }  // namespace
 
-MapSource LoadMapSource(const std::string& path, bool skip_malformed) {
+MapSource LoadMapSource(const std::string& path, const CarmenReadOptions& log_options) {
   if (IsSimScenario(path)) return FromSim(path);
-  return FromLog(path, skip_malformed);
+  return FromLog(path, log_options);
+}
+
+MapSource LoadMapSource(const std::string& path, bool skip_malformed) {
+  CarmenReadOptions o;
+  o.skip_malformed = skip_malformed;
+  return LoadMapSource(path, o);
 }
 
 DriveType MapSourceDrive(const std::string& path) {

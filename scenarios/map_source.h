@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/carmen_log.h"
 #include "core/map/occupancy_grid.h"
 #include "core/mapping/map_builder.h"
 #include "robots/robot_description.h"
@@ -24,10 +25,13 @@ struct MapSource {
   DriveType drive = kCarmenLogDrive;   // the recording robot's
   std::optional<OccupancyGrid> truth;  // simulated runs: the world rasterised
   int skipped_lines = 0;
+  std::optional<CarmenReadReport> log_report;  // CARMEN logs: what the reader did
 };
 
 // `.yaml`/`.yml`: a sim scenario (run headless, first laser); anything else: a CARMEN log (.gz
-// read directly). Throws InputError for bad files.
+// read directly, with `log_options`). Throws InputError for bad files. A log's reference poses
+// are its laser poses, moved back by the laser mount when an offset is applied.
+MapSource LoadMapSource(const std::string& path, const CarmenReadOptions& log_options);
 MapSource LoadMapSource(const std::string& path, bool skip_malformed);
 // The drive of LoadMapSource(path)'s robot without running anything: a sim scenario's robot
 // (the scenario is loaded and validated), kCarmenLogDrive for a log (not read).

@@ -120,6 +120,21 @@ LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerPara
   return s.localizer;
 }
 
+ReplayLocalization LoadReplayLocalization(const std::string& path, const LocalizerParams& defaults,
+                                          DriveType drive) {
+  YamlMap m = YamlMap::LoadFile(path);
+  if (m.Has("map_resolution")) {
+    throw InputError(m.Where("map_resolution") +
+                     ": not used by replay (its map comes from --map); replay supports "
+                     "initial_pose (known: around the log's first reference pose, or unknown), "
+                     "feature_map, motion_noise and the localizer keys (dsloc keys)");
+  }
+  RunScenario s;
+  s.localizer = defaults;
+  ReadLocalization(std::move(m), s, drive);
+  return {s.localizer, s.initial_pose_known, s.feature_map};
+}
+
 RunScenario LoadRunScenario(const std::string& path) { return LoadRunScenario(path, {}); }
 
 RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch) {

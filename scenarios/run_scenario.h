@@ -63,4 +63,15 @@ RunScenario LoadRunScenario(const std::string& path, const ScenarioPatch& patch)
 LocalizerParams LoadLocalizerParams(const std::string& path, const LocalizerParams& defaults,
                                     DriveType drive);
 
+// The same file as `dsloc replay --localization` reads it: initial_pose (known = around the
+// log's first reference pose) and feature_map are honoured; map_resolution (the map comes from
+// --map) is refused with its file:line:col and what replay supports.
+struct ReplayLocalization {
+  LocalizerParams params;
+  bool initial_pose_known = false;
+  bool feature_map = false;
+};
+ReplayLocalization LoadReplayLocalization(const std::string& path, const LocalizerParams& defaults,
+                                          DriveType drive);
+
 }  // namespace dsloc

@@ -2,6 +2,7 @@
 # the benchmarks.
 add_executable(dsloc)
 target_sources(dsloc PRIVATE
+  cli_carmen.cc
   cmd_keys.cc
   cmd_map.cc
   cmd_net.cc

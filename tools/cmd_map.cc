@@ -15,6 +15,7 @@
 #include "core/mapping/map_compare.h"
 #include "scenarios/map_build.h"
 #include "scenarios/map_source.h"
+#include "tools/cli_carmen.h"
 #include "tools/cli_common.h"
 
 namespace dsloc::cli {
@@ -26,14 +27,16 @@ struct BuildOptions {
   std::string input, output, himm = "modified", poses = "registered", matcher = "field";
   std::string trajectory;  // CSV of the built poses against the reference, if given
   double resolution = 0.05;
-  bool no_registration = false, skip_malformed = false, json = false;
+  bool no_registration = false, json = false;
+  CarmenCliOptions log;
 };
 
 int RunBuild(const BuildOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string pgm = fs::path(o.output).replace_extension(".pgm").string();
   PrepareOutputs({o.output, pgm, o.trajectory}, MapSourceFiles(o.input));
-  const MapSource src = LoadMapSource(o.input, o.skip_malformed);
+  const MapSource src = LoadMapSource(o.input, ReadOptionsFor(o.log, o.input));
+  if (src.log_report) PrintCarmenReport(std::cerr, o.input, *src.log_report);
   MapBuildOptions mo;
   mo.original_himm = o.himm == "original";
   mo.reference_poses = o.poses == "reference";
@@ -75,6 +78,7 @@ int RunBuild(const BuildOptions& o) {
       j["phantom_cells"] = phantom;
     }
     j["skipped_lines"] = src.skipped_lines;
+    if (src.log_report) j["log"] = CarmenReportJson(*src.log_report);
     j["wall_seconds"] = JsonFixed(wall, 3);
     std::cout << JsonText(j) << "\n";
   } else {
@@ -159,7 +163,7 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"field", "risf"}));
   build->add_option("--resolution", b->resolution, "m per cell, in [0.01, 1] (default 0.05)")
       ->check(NumberIn(0.01, 1.0, "m per cell"));
-  build->add_flag("--skip-malformed", b->skip_malformed, "skip and count malformed log lines");
+  AddCarmenOptions(build, b->log);
   build->add_flag("--json", b->json, "machine-readable summary");
   build->callback([b, &exit_code]() { exit_code = RunBuild(*b); });
   auto c = std::make_shared<CompareOptions>();

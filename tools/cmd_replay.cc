@@ -10,6 +10,7 @@
 #include "scenarios/mcap/run_mcap.h"
 #include "scenarios/run_scenario.h"
 #include "sim/trace_format.h"
+#include "tools/cli_carmen.h"
 #include "tools/cli_common.h"
 #include "tools/cli_mcap.h"
 
@@ -20,7 +21,8 @@ struct ReplayCliOptions {
   std::string log, map, localization;
   McapCliOptions mcap;
   std::optional<std::uint64_t> seed;  // default 1
-  bool features = false, skip_malformed = false, json = false, quiet = false;
+  bool features = false, json = false, quiet = false;
+  CarmenCliOptions log_options;
 };
 
 std::string Join(const std::vector<std::string>& v) {
@@ -57,9 +59,14 @@ int RunReplay(const ReplayCliOptions& o) {
   ro.seed = o.seed.value_or(1);
   ro.features = o.features;
   if (!o.localization.empty()) {
-    ro.params = LoadLocalizerParams(o.localization, ro.params, MapSourceDrive(o.log));
+    const ReplayLocalization l =
+        LoadReplayLocalization(o.localization, ro.params, MapSourceDrive(o.log));
+    ro.params = l.params;
+    ro.initial_pose_known = l.initial_pose_known;
+    ro.features = o.features || l.feature_map;
   }
-  const MapSource src = LoadMapSource(o.log, o.skip_malformed);
+  const MapSource src = LoadMapSource(o.log, ReadOptionsFor(o.log_options, o.log));
+  if (src.log_report) PrintCarmenReport(std::cerr, o.log, *src.log_report);
   const OccupancyGrid map = LoadMapServerMap(o.map);
   if (!o.quiet) {
     ro.progress = [](std::size_t done, std::size_t total) {
@@ -82,6 +89,7 @@ int RunReplay(const ReplayCliOptions& o) {
     }
     Json j;
     j["scans"] = r.scans;
+    if (src.log_report) j["log"] = CarmenReportJson(*src.log_report);
     j["first_p16_s"] = r.first_p16_s ? JsonFixed(*r.first_p16_s, 3) : Json(nullptr);
     j["error_after_p16"] = ErrorJson(e);
     j["error_in_p16"] = ErrorJson(e16);
@@ -112,9 +120,11 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
   c->add_option("--map", o->map, "map_server map YAML")->required();
   AddSeedOption(c, o->seed, "localizer seed (default 1)");
   c->add_option("--localization", o->localization,
-                "YAML of localizer parameters (the keys of a scenario's localization: block)");
+                "YAML of localizer parameters (the keys of a scenario's localization: block; "
+                "initial_pose: known starts at the log's first reference pose, feature_map: "
+                "true is --features, map_resolution is refused)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");
-  c->add_flag("--skip-malformed", o->skip_malformed, "skip and count malformed log lines");
+  AddCarmenOptions(c, o->log_options);
   c->add_flag("--json", o->json, "machine-readable output");
   c->add_flag("--quiet", o->quiet, "no progress on stderr");
   AddMcapOptions(c, o->mcap);

@@ -2,7 +2,11 @@
 dsloc_library(dsloc_core_io
   SOURCES
     atomic_file.cc
+    carmen_geometry.cc
     carmen_log.cc
+    carmen_log_file.cc
+    carmen_messages.cc
+    carmen_timestamps.cc
     feature_map_io.cc
     map_server.cc
     output_batch.cc

@@ -29,7 +29,7 @@ foreach(spec IN LISTS dsloc_sweep_specs)
 endforeach()
 
 # dsloc map build/compare and replay: bad input and the simulated Fig. 5 experiment.
-dsloc_add_test(dsloc_cli_map_tests SOURCES cli_map_test.cc LIBS dsloc_core ZLIB::ZLIB)
+dsloc_add_test(dsloc_cli_map_tests SOURCES cli_carmen_test.cc cli_map_test.cc LIBS dsloc_core ZLIB::ZLIB)
 target_compile_definitions(dsloc_cli_map_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_map_tests dsloc)
 dsloc_add_test(dsloc_cli_map_real_log_tests SOURCES cli_map_real_log_test.cc LIBS dsloc_core)
@@ -54,6 +54,7 @@ dsloc_add_test(dsloc_bad_input_tests
   SOURCES
     bad_input_base.cc
     bad_input_cap_cases.cc
+    bad_input_carmen_cases.cc
     bad_input_file_cases.cc
     bad_input_output_cases.cc
     bad_input_scenario_cases.cc

@@ -42,5 +42,6 @@ std::vector<Case> OutputCases();
 std::vector<Case> CapCases();
 std::vector<Case> ScenarioCases();
 std::vector<Case> FileCases();
+std::vector<Case> CarmenCases();
 
 }  // namespace dsloc::bad_input

@@ -9,7 +9,7 @@ dsloc_add_test(dsloc_core_io_tests
     yaml_map_test.cc
   LIBS dsloc_core_io pugixml::pugixml)
 dsloc_add_test(dsloc_carmen_log_tests
-  SOURCES carmen_log_test.cc
+  SOURCES carmen_log_test.cc carmen_report_test.cc
   LIBS dsloc_core_io ZLIB::ZLIB)
 dsloc_add_test(dsloc_mcap_tests
   SOURCES mcap/writer_reader_test.cc

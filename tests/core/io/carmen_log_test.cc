@@ -15,7 +15,7 @@ namespace dsloc {
 namespace {
 
 std::string Flaser(double t, double x) {
-  std::string s = "FLASER 5 1.0 2.0 90.0 0.5 3.0 ";
+  std::string s = "FLASER 5 1.0 2.0 80.0 0.5 3.0 ";
   s += std::to_string(x) + " 0 0.1 " + std::to_string(x) + " 0 0.1 " + std::to_string(t) +
        " host " + std::to_string(t) + "\n";
   return s;
@@ -38,7 +38,7 @@ TEST(CarmenLog, ParsesFlaserWithInterpolatedOdometry) {
   EXPECT_DOUBLE_EQ(s.laser_pose.x, 5.0);
   EXPECT_DOUBLE_EQ(s.scan.range_max, 80.0);
   ASSERT_EQ(s.scan.ranges.size(), 5u);
-  EXPECT_TRUE(std::isinf(s.scan.ranges[2]));  // 90 m >= range_max: no return
+  EXPECT_TRUE(std::isinf(s.scan.ranges[2]));  // 80 m >= range_max: no return
   EXPECT_DOUBLE_EQ(s.scan.ranges[3], 0.5);
   EXPECT_NEAR(s.scan.angle_min, -M_PI / 2, 1e-12);
   EXPECT_NEAR(s.scan.angle_min + 4 * s.scan.angle_increment, M_PI / 2, 1e-12);  // odd count
@@ -128,23 +128,39 @@ TEST(CarmenLog, TruncatedGzipIsInputError) {
 struct RealLog {
   const char* file;
   std::size_t scans;
-  std::size_t odometry;
+  std::size_t odometry;  // ODOM lines less the one after each scan repeating its pose
   std::size_t beams;
+  bool timestamps_usable;
+  // Orebro holds 18 ODOM lines besides the pose echoes for 237 scans: its odometry jumps.
+  bool dense_odometry = true;
 };
 
-TEST(CarmenLog, ReadsTheThreeRealLogs) {
+TEST(CarmenLog, ReadsTheEightRealLogs) {
   const std::filesystem::path dir = std::filesystem::path(DSLOC_DATASETS_DIR) / "carmen";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no CARMEN logs in " << dir;
-  for (const RealLog& r : {RealLog{"intel-corrected.log.gz", 910, 14541, 180},
-                           RealLog{"aces-corrected.log.gz", 440, 7814, 180},
-                           RealLog{"freiburg-101-corrected.log.gz", 292, 4569, 360}}) {
+  for (const RealLog& r :
+       {RealLog{"intel-corrected.log.gz", 910, 13631, 180, true},
+        RealLog{"aces-corrected.log.gz", 440, 7374, 180, true},
+        RealLog{"freiburg-101-corrected.log.gz", 292, 4277, 360, true},
+        RealLog{"freiburg-079-corrected.log.gz", 4791, 4934, 360, true},
+        RealLog{"seattle-corrected.log.gz", 241, 19070, 361, true},
+        RealLog{"belgioioso-corrected.log.gz", 395, 4047, 361, false},
+        RealLog{"orebro-corrected.log.gz", 237, 18, 181, false, false},
+        RealLog{"infinite-corridor-corrected.log.gz", 1941, 16250, 180, false}}) {
     const CarmenLog log = ReadCarmenLog((dir / r.file).string());
     EXPECT_EQ(log.scans.size(), r.scans) << r.file;
     EXPECT_EQ(log.odometry.size(), r.odometry) << r.file;
+    EXPECT_EQ(log.report.messages.at("ODOM repeating the laser pose before it").ignored,
+              static_cast<int>(r.scans))
+        << r.file;
     EXPECT_EQ(log.skipped_lines, 0) << r.file;
+    EXPECT_EQ(log.report.timestamps.usable, r.timestamps_usable)
+        << r.file << ": " << log.report.timestamps.decision;
     ASSERT_FALSE(log.scans.empty());
     EXPECT_EQ(log.scans[0].scan.ranges.size(), r.beams) << r.file;
-    for (std::size_t i = 1; i < log.scans.size(); ++i) {
+    ASSERT_EQ(log.report.laser.size(), 1u) << r.file;
+    EXPECT_NEAR(log.report.laser[0].fov_deg, 180.0, 1e-9) << r.file;
+    for (std::size_t i = 1; r.dense_odometry && i < log.scans.size(); ++i) {
       // Scan timestamps are not monotonic in the Intel log (up to 0.9 s back): no order check.
       // Raw odometry between consecutive scans moves less than 1.5 m (the reference moves up
       // to 1.54 m).
