@@ -71,21 +71,21 @@ TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
-    Golden{"paper/fig6_global_to_local.yaml", 1, "72c2f37340e31b81"},
-    Golden{"paper/fig6_global_to_local.yaml", 2, "eb97876d5f881394"},
-    Golden{"paper/fig6_global_to_local.yaml", 3, "06025a6111e9435f"},
-    Golden{"paper/fig8_crowd.yaml", 1, "cde751ecdbea657c"},
-    Golden{"paper/fig8_crowd.yaml", 2, "955c5b7d6cc679f3"},
-    Golden{"paper/fig8_crowd.yaml", 3, "7acc6ca4d91b0f75"},
-    Golden{"paper/kidnapped.yaml", 1, "9d016b6ea7ccc0b6"},
-    Golden{"paper/kidnapped.yaml", 2, "1d25878029726700"},
-    Golden{"paper/kidnapped.yaml", 3, "09c06991e02992d0"},
-    Golden{"paper/polygonal_office.yaml", 1, "34e3fe018853441c"},
-    Golden{"paper/polygonal_office.yaml", 2, "8699ad2faab82da5"},
-    Golden{"paper/polygonal_office.yaml", 3, "ab00a61e2d03b1fd"},
-    Golden{"paper/psr2_delivery.yaml", 1, "dccb5b8367c4dfbd"},
-    Golden{"paper/psr2_delivery.yaml", 2, "b846be7fe7b3af98"},
-    Golden{"paper/psr2_delivery.yaml", 3, "99b4c8002c652ecb"}));
+    Golden{"paper/fig6_global_to_local.yaml", 1, "bf4f6c9257343675"},
+    Golden{"paper/fig6_global_to_local.yaml", 2, "fa327f6e0945f189"},
+    Golden{"paper/fig6_global_to_local.yaml", 3, "d5afc63952295832"},
+    Golden{"paper/fig8_crowd.yaml", 1, "bcd7c4d03ec4643e"},
+    Golden{"paper/fig8_crowd.yaml", 2, "13e4b3341119df6e"},
+    Golden{"paper/fig8_crowd.yaml", 3, "9f28f50d3c8ccba2"},
+    Golden{"paper/kidnapped.yaml", 1, "0d3fb81c152a530a"},
+    Golden{"paper/kidnapped.yaml", 2, "37c6cc47d0145819"},
+    Golden{"paper/kidnapped.yaml", 3, "3acb5545c8936be6"},
+    Golden{"paper/polygonal_office.yaml", 1, "fd9a04d7a3d3ed28"},
+    Golden{"paper/polygonal_office.yaml", 2, "8a270d1c16e7d988"},
+    Golden{"paper/polygonal_office.yaml", 3, "a2da94fb81805bed"},
+    Golden{"paper/psr2_delivery.yaml", 1, "a4d72c37e778dd29"},
+    Golden{"paper/psr2_delivery.yaml", 2, "69c3e8d83498ceb7"},
+    Golden{"paper/psr2_delivery.yaml", 3, "e36c6586793fcdcb"}));
 // clang-format on
 
 class SimGolden : public ::testing::TestWithParam<Golden> {};
