@@ -44,6 +44,16 @@ std::optional<PublishedErrorBounds> ReadPublishedError(YamlMap& m) {
   return b;
 }
 
+// Every place named under `places` is one of the net's.
+void CheckPlaces(YamlMap& entry, const std::vector<std::string>& places,
+                 const std::vector<std::string>& valid_places) {
+  for (const std::string& p : places) {
+    if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
+      entry.Fail("places", "places of the localization net (P1..P17); '" + p + "' is not one");
+    }
+  }
+}
+
 }  // namespace
 
 Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_places,
@@ -54,11 +64,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     MarkingExpectation x;
     x.where = entry.Where("places");
     x.places = entry.Strings("places", 1);
-    for (const std::string& p : x.places) {
-      if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
-        entry.Fail("places", "places of the localization net (P1..P17); '" + p + "' is not one");
-      }
-    }
+    CheckPlaces(entry, x.places, valid_places);
     for (const auto& cat : categories) {
       int n = 0;
       std::string both;
@@ -79,11 +85,7 @@ Expectations ReadExpectations(YamlMap m, const std::vector<std::string>& valid_p
     MarkingExpectation x;
     x.where = entry.Where("places");
     x.places = entry.Strings("places", 1);
-    for (const std::string& p : x.places) {
-      if (std::find(valid_places.begin(), valid_places.end(), p) == valid_places.end()) {
-        entry.Fail("places", "places of the localization net (P1..P17); '" + p + "' is not one");
-      }
-    }
+    CheckPlaces(entry, x.places, valid_places);
     if (!entry.Has("window")) entry.Numbers("window", 2);  // required: the error names the key
     ReadWindow(entry, x.from, x.until, duration);
     entry.Finish();
