@@ -85,6 +85,7 @@ std::string LoopRecordJson(const LoopRecord& r) {
   line["pedestrians"] = r.pedestrians;
   line["pedestrian_hits"] = r.pedestrian_hits;
   if (s.respread) line["respread"] = true;
+  if (s.re_registered) line["re_registered"] = true;
   return JsonText(line);
 }
 

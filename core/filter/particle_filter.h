@@ -80,6 +80,9 @@ class ParticleFilter {
   const std::optional<Pose2>& best() const { return best_; }
   // Augmented MCL's averages back to "no score seen" (a new global search).
   void ResetScoreAverages() { w_slow_ = w_fast_ = 0.0; }
+  // The short-term average restarts from the long-term one: no random samples until new scores
+  // fall below the usual level again.
+  void ForgetRecentScores() { w_fast_ = w_slow_; }
   double w_slow() const { return w_slow_; }
   double w_fast() const { return w_fast_; }
 

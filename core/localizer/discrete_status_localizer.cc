@@ -10,33 +10,13 @@
 #include "core/filter/sample_init.h"
 #include "core/filter/sample_mode.h"
 #include "core/filter/sample_variance.h"
+#include "core/localizer/re_registration.h"
 #include "core/localizer/scan_informed_spread.h"
+#include "core/localizer/update_observation.h"
 #include "core/petri/localization_net.h"
 #include "core/status/status_measures.h"
 
 namespace dsloc {
-namespace {
-
-// Every k-th beam of the scan, k chosen so that at most `beams` remain (0 = all beams).
-LaserScan EvenlySpreadBeams(const LaserScan& scan, int beams) {
-  const int n = static_cast<int>(scan.ranges.size());
-  if (beams <= 0 || beams >= n) return scan;
-  const int step = (n - 1 + beams - 2) / std::max(1, beams - 1);  // rounded up: <= beams kept
-  LaserScan out{scan.angle_min, scan.angle_increment * step, scan.range_min, scan.range_max, {}};
-  out.ranges.reserve(static_cast<std::size_t>((n + step - 1) / step));
-  for (int i = 0; i < n; i += step) out.ranges.push_back(scan.ranges[static_cast<std::size_t>(i)]);
-  return out;
-}
-
-// The observation the filter update scores: `full` with only `beams` evenly spread beams.
-Observation UpdateObservation(const Observation& full, int beams) {
-  Observation obs{EvenlySpreadBeams(full.scan, beams), {}, full.lines};
-  obs.fan = FanOf(obs.scan);
-  return obs;
-}
-
-}  // namespace
-
 FilterParams FilterParamsOf(const LocalizerParams& p) {
   FilterParams f;
   f.counts = p.counts;
@@ -69,6 +49,7 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
       init_rng_(Rng::Stream(seed, "localizer/init")),
       rival_rng_(Rng::Stream(seed, "localizer/rival")) {
   ValidateAmbiguityParams(params.ambiguity);
+  ValidateReRegistrationParams(params.re_registration);
   const MapContext ctx{map_, *caster_, features_ ? &*features_ : nullptr};
   risf_ = MakeSimilarity("risf", ctx, params.similarity);
   if (features_) risf_asf_ = MakeSimilarity("risf+asf", ctx, params.similarity);
@@ -120,48 +101,14 @@ void DiscreteStatusLocalizer::Respread(const Observation& obs) {
   ResetConfirmation();
 }
 
-void DiscreteStatusLocalizer::ResetConfirmation() {
-  confirmed_ = checked_ = false;
-  unique_streak_ = 0;
-  evidence_ = 0.0;
-}
-
-bool DiscreteStatusLocalizer::Confirmable() const {
-  const AmbiguityParams& a = params_.ambiguity;
-  return unique_streak_ >= a.confirmations && evidence_ >= a.evidence;
-}
-
-// Beyond the paper: a converged estimate that has not been published yet counts as local only
-// once its own match has beaten the best match elsewhere on the map in `confirmations` checks in
-// a row, by margins summing to `evidence`. Checked on scans with a filter update (the last
-// answer holds in between); when a rival explains the scan better than the estimate, half of the
-// samples move to it, so the filter weighs both places with the scans that follow.
-bool DiscreteStatusLocalizer::UniqueEstimate(const LaserScan& scan, const Pose2& estimate,
-                                             bool updated, LocalizerStep& step) {
-  if (checked_ && !updated) return Confirmable();
-  const AmbiguityParams& a = params_.ambiguity;
-  if (!matcher_) matcher_ = std::make_unique<GlobalScanMatcher>(map_, a.match);
-  const AmbiguityVerdict v = CheckAmbiguity(
-      *matcher_, ScanPointsInBase(scan, params_.laser_in_base, a.match.max_points), estimate, a);
-  step.rival_ratio = v.RivalRatio();
-  if (v.rival && (!v.own || v.rival->score > v.own->score)) {
-    filter_.SetSamples(WithHalfAtRival(filter_.samples(), v.rival->pose, a, rival_rng_));
-    updated_at_odometry_.reset();
-  }
-  checked_ = true;
-  const double margin = v.Margin(a.rival_floor);
-  unique_streak_ = margin > 0.0 ? unique_streak_ + 1 : 0;
-  evidence_ = margin > 0.0 ? evidence_ + margin : 0.0;
-  return Confirmable();
-}
-
 LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const LaserScan& scan) {
   LocalizerStep step;
   const StatusThresholds& th = params_.thresholds;
   // Prediction: move every sample (and the dead-reckoning pose) by the odometry increment.
+  const Pose2 moved = last_odometry_ ? Between(*last_odometry_, odometry) : Pose2{};
   if (last_odometry_) {
     filter_.Predict(*last_odometry_, odometry, params_.motion, motion_rng_);
-    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * Between(*last_odometry_, odometry);
+    if (dead_reckoning_) dead_reckoning_ = *dead_reckoning_ * moved;
   }
   last_odometry_ = odometry;
 
@@ -182,14 +129,20 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double corruption = kUnknown;
   if (dead_reckoning_) {
-    const std::vector<double> ref = ReferenceRanges(*dead_reckoning_, scan);
-    corruption = CorruptionPercent(InformativeBeams(scan, ref), ref, th.range_error_fraction);
+    corruption = Corruption(scan, *dead_reckoning_);
+    const ReRegistrationParams& rr = params_.re_registration;
+    if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
+        corruption > 100.0 - rr.below_reliability && ReRegister(scan, moved)) {
+      step.re_registered = true;
+      corruption = Corruption(scan, *dead_reckoning_);
+    }
   }
   step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);
   if (blind) step.status.dynamic = true;
   if (!blind) FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
   FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
+  scans_since_dynamic_ = step.status.dynamic ? 0 : std::min(scans_since_dynamic_ + 1, 1 << 30);
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
   step.update = Marked(places_.risf_asf) ? SensorUpdate::kRisfAsf
@@ -276,6 +229,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
                 : Marked(places_.from_initial)  ? PositionSource::kInitial
                                                 : PositionSource::kUnknown;
   if (!params_.status_switching) step.source = PositionSource::kLocalizer;
+  published_ = step.source == PositionSource::kLocalizer;
   switch (step.source) {
     case PositionSource::kLocalizer:
       dead_reckoning_ = step.best;

@@ -36,6 +36,7 @@ struct LocalizerStep {
   // The ambiguity check of a converged, not yet published estimate: the best rival's score over
   // the estimate's own (NaN: checked, no rival); none when not checked on this scan.
   std::optional<double> rival_ratio;
+  bool re_registered = false;  // the estimate was matched again in a window around it
 };
 
 class DiscreteStatusLocalizer {
@@ -67,6 +68,10 @@ class DiscreteStatusLocalizer {
   bool DueForUpdate(const Pose2& odometry) const;
   bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
                       LocalizerStep& step);
+  const GlobalScanMatcher& Matcher();  // built at its first use
+  double Corruption(const LaserScan& scan, const Pose2& pose) const;  // Sec. III-E at `pose`
+  // The dead-reckoning pose matched again; `moved`: the odometry increment since the last scan.
+  bool ReRegister(const LaserScan& scan, const Pose2& moved);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted
   bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 
@@ -86,6 +91,8 @@ class DiscreteStatusLocalizer {
   Rng init_rng_;
   std::optional<Pose2> last_odometry_;
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
+  bool published_ = false;  // the last scan published the localizer's pose (P16)
+  int scans_since_dynamic_ = 1 << 30;  // scans since the scene last counted as dynamic (t4)
   bool spread_pending_ = false;          // a global start whose first update draws from the scan
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;

@@ -2,9 +2,12 @@
 // Source: Lee & Chung (2006) Sec. III (thresholds, samples, eq. (3)); dsloc choices beyond it.
 #include "core/localizer/localizer_keys.h"
 
+#include "core/localizer/internal/check_keys.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace dsloc {
 namespace {
@@ -27,7 +30,7 @@ double CasterIndex(const LocalizerParams& p) {
 std::vector<LocalizerKey> MakeKeys() {
   using P = LocalizerParams;
   using K = KeyType;
-  return {
+  std::vector<LocalizerKey> keys = {
       {"samples.global",
        K::kInteger,
        Between(10, 100000),
@@ -197,54 +200,6 @@ std::vector<LocalizerKey> MakeKeys() {
        "resample when the effective sample size falls below this fraction of N",
        [](const P& p) { return p.resample_ess_fraction; },
        [](P& p, double v) { p.resample_ess_fraction = v; }},
-      {"inconsistent_long_percent",
-       K::kNumber,
-       Between(0, 100),
-       {},
-       "%",
-       "beams reading longer than the map allows above it: inconsistent (lost detector)",
-       [](const P& p) { return p.lost.inconsistent_long_percent; },
-       [](P& p, double v) { p.lost.inconsistent_long_percent = v; }},
-      {"lost_long_percent",
-       K::kNumber,
-       Between(0, 100),
-       {},
-       "%",
-       "longer beams above it: lost even while reliable (P7); 100 = off",
-       [](const P& p) { return p.lost.lost_long_percent; },
-       [](P& p, double v) { p.lost.lost_long_percent = v; }},
-      {"ambiguity_check",
-       K::kBool,
-       {},
-       {},
-       "",
-       "a converged estimate is local (t5) only when no other place explains the scan as well",
-       [](const P& p) { return p.ambiguity.enabled ? 1.0 : 0.0; },
-       [](P& p, double v) { p.ambiguity.enabled = v != 0.0; }},
-      {"ambiguity_evidence",
-       K::kNumber,
-       Between(0, 1000),
-       {},
-       "",
-       "summed margins 1 - rival / own over checks in a row that confirm a convergence",
-       [](const P& p) { return p.ambiguity.evidence; },
-       [](P& p, double v) { p.ambiguity.evidence = v; }},
-      {"ambiguity_radius",
-       K::kNumber,
-       Between(0.1, 100),
-       {},
-       "m",
-       "matches farther than it from the estimate (or turned > 30 deg) are rivals",
-       [](const P& p) { return p.ambiguity.radius; },
-       [](P& p, double v) { p.ambiguity.radius = v; }},
-      {"ambiguity_confirmations",
-       K::kInteger,
-       Between(1, 1000),
-       {},
-       "",
-       "checks in a row (one per filter update) that must find a new convergence unique",
-       [](const P& p) -> double { return p.ambiguity.confirmations; },
-       [](P& p, double v) { p.ambiguity.confirmations = static_cast<int>(v); }},
       {"risf_floor",
        K::kNumber,
        Positive(),
@@ -270,6 +225,12 @@ std::vector<LocalizerKey> MakeKeys() {
        [](const P& p) { return p.initial_sd_theta / kDeg; },
        [](P& p, double v) { p.initial_sd_theta = v * kDeg; }},
   };
+  // The lost detector's, the ambiguity check's and the re-registration's keys, before risf_floor.
+  const auto at = std::find_if(keys.begin(), keys.end(),
+                               [](const LocalizerKey& k) { return k.name == "risf_floor"; });
+  const std::vector<LocalizerKey> checks = internal::CheckKeys();
+  keys.insert(at, checks.begin(), checks.end());
+  return keys;
 }
 
 }  // namespace

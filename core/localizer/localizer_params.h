@@ -9,6 +9,7 @@
 #include "core/filter/particle_filter.h"
 #include "core/localizer/ambiguity_check.h"
 #include "core/localizer/lost_detector.h"
+#include "core/localizer/re_registration.h"
 #include "core/sensor_model/similarity.h"
 #include "core/status/status_measures.h"
 
@@ -36,6 +37,10 @@ struct LocalizerParams {
   // map explains the scan nearly as well (core/localizer/ambiguity_check.h); checked until the
   // position has been published, and again after every respread.
   AmbiguityParams ambiguity;
+  // Beyond the paper: a published estimate the scan stops supporting (the odometry carried the
+  // samples off: wheel slip, a frozen encoder) is matched again in a window around it
+  // (core/localizer/re_registration.h).
+  ReRegistrationParams re_registration;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status
   // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied

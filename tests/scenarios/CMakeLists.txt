@@ -72,17 +72,6 @@ foreach(scenario IN LISTS dsloc_fault_scenarios)
   set_tests_properties(scenario.fault_seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
 endforeach()
 
-# Faults the localizer does not survive yet (scenarios/faults/unsurvived/): each CTest passes while
-# the run completes and its published-error check fails; the day the localizer publishes no wrong
-# pose there it turns red: then move the scenario to scenarios/faults/.
-foreach(name IN ITEMS odometry_slip frozen_encoder)
-  add_test(NAME scenario.faults_unsurvived.${name}
-           COMMAND dsloc run scenarios/faults/unsurvived/${name}.yaml
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenario.faults_unsurvived.${name} PROPERTIES LABELS scenario TIMEOUT 600
-                       PASS_REGULAR_EXPRESSION "FAIL published pose error")
-endforeach()
-
 # The sweep library (scenarios/sweep/).
 dsloc_add_test(dsloc_sweep_tests SANITIZE SOURCES sweep_refine_test.cc sweep_spec_test.cc LIBS dsloc_sweep)
 

@@ -80,7 +80,9 @@ TEST(FaultEvent, InTheLoopABlackoutPublishesDeadReckoningAndAFrozenEncoderStopsT
   for (const LoopRecord& r : RunClosedLoop(blackout).records) {
     const bool inside = r.time >= 1.5 && r.time < 2.49;
     const bool p15 = std::count(r.step.marking.begin(), r.step.marking.end(), "P15") > 0;
-    if (inside) EXPECT_TRUE(p15 && r.step.update == SensorUpdate::kSkip) << r.time;
+    if (inside) {
+      EXPECT_TRUE(p15 && r.step.update == SensorUpdate::kSkip) << r.time;
+    }
   }
   const RunScenario frozen = LoadRunScenario(
       Scenario("f_frozen.yaml", "faults: [{kind: frozen_encoder, from: 1, until: 3}]\n"));

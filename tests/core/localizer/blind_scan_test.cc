@@ -14,31 +14,13 @@
 #include "core/localizer/discrete_status_localizer.h"
 #include "core/raycast/ray_caster.h"
 #include "tests/support/pose_matchers.h"
+#include "tests/support/test_rooms.h"
 
 namespace dsloc {
 namespace {
 
-// 6 m x 4 m, one-cell walls, a 0.8 m x 0.7 m box near the upper-right corner (no symmetry).
-OccupancyGrid AsymmetricRoom() {
-  constexpr double kRes = 0.05;
-  OccupancyGrid g(120, 80, kRes, {}, Cell::kFree);
-  for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      const Vec2 c = g.CellCenter({x, y});
-      const bool wall = x == 0 || y == 0 || x == g.width() - 1 || y == g.height() - 1;
-      const bool box = c.x >= 4.5 && c.x <= 5.3 && c.y >= 2.6 && c.y <= 3.3;
-      if (wall || box) g.Set({x, y}, Cell::kOccupied);
-    }
-  }
-  return g;
-}
-
-LaserScan ScanFrom(const OccupancyGrid& world, const Pose2& truth) {
-  LaserScan scan{-std::numbers::pi / 2, std::numbers::pi / 180.0, 0.05, 8.0, {}};
-  scan.ranges.assign(181, kNoReturn);
-  scan.ranges = MakeRayCaster("exact", world)->Scan(truth, FanOf(scan));
-  return scan;
-}
+using testing_rooms::AsymmetricRoom;
+using testing_rooms::ScanFrom;
 
 bool Marked(const LocalizerStep& s, const std::string& place) {
   return std::find(s.marking.begin(), s.marking.end(), place) != s.marking.end();

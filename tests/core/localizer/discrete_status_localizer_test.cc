@@ -21,43 +21,15 @@
 #include "core/map/occupancy_grid.h"
 #include "core/raycast/ray_caster.h"
 #include "tests/support/pose_matchers.h"
+#include "tests/support/test_rooms.h"
 
 namespace dsloc {
 namespace {
 
-constexpr double kResolution = 0.05;  // m
-
-// Marks every cell whose centre lies in [x0, x1] x [y0, y1] (metres) occupied.
-void FillBox(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      const Vec2 c = grid.CellCenter({x, y});
-      if (c.x >= x0 && c.x <= x1 && c.y >= y0 && c.y <= y1) grid.Set({x, y}, Cell::kOccupied);
-    }
-  }
-}
-
-// A free room of width x height metres (origin at its lower-left corner) with one-cell walls.
-OccupancyGrid Room(double width, double height) {
-  OccupancyGrid grid(static_cast<int>(width / kResolution), static_cast<int>(height / kResolution),
-                     kResolution, {}, Cell::kFree);
-  for (int x = 0; x < grid.width(); ++x) {
-    grid.Set({x, 0}, Cell::kOccupied);
-    grid.Set({x, grid.height() - 1}, Cell::kOccupied);
-  }
-  for (int y = 0; y < grid.height(); ++y) {
-    grid.Set({0, y}, Cell::kOccupied);
-    grid.Set({grid.width() - 1, y}, Cell::kOccupied);
-  }
-  return grid;
-}
-
-// 6 m x 4 m with a 0.8 m x 0.7 m box near the upper-right corner: no symmetry.
-OccupancyGrid AsymmetricRoom() {
-  OccupancyGrid grid = Room(6.0, 4.0);
-  FillBox(grid, 4.5, 2.6, 5.3, 3.3);
-  return grid;
-}
+using testing_rooms::AsymmetricRoom;
+using testing_rooms::FillBox;
+using testing_rooms::Room;
+using testing_rooms::ScanFrom;
 
 // 3 m x 2 m with a 1.1 m x 0.8 m block filling the upper-right corner (an L-shaped room): small
 // and without a 180-degree twin, so a global search converges within a few scans.
@@ -65,20 +37,6 @@ OccupancyGrid SmallLRoom() {
   OccupancyGrid grid = Room(3.0, 2.0);
   FillBox(grid, 1.8, 1.1, 2.9, 1.9);
   return grid;
-}
-
-// The exact scan of `world` from base pose `truth` (laser at the base origin): 181 beams over
-// 180 degrees, 8 m range.
-LaserScan ScanFrom(const OccupancyGrid& world, const Pose2& truth) {
-  LaserScan scan;
-  scan.angle_min = -std::numbers::pi / 2;
-  scan.angle_increment = std::numbers::pi / 180.0;
-  scan.range_min = 0.05;
-  scan.range_max = 8.0;
-  const std::unique_ptr<RayCaster> caster = MakeRayCaster("exact", world);
-  scan.ranges.assign(181, kNoReturn);
-  scan.ranges = caster->Scan(truth, FanOf(scan));
-  return scan;
 }
 
 // Small rooms: a uniform spread over them has v(s) of a few m^2, so the global/local threshold

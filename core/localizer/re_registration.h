@@ -1,0 +1,60 @@
+// Re-registration of a published estimate that the scan stopped supporting: the best match in a
+// small window around it, taken when the paper's reliability measure there beats the estimate's.
+// Source: beyond Lee & Chung (2006); Olson (2009) correlative matching in a search window.
+#pragma once
+
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "core/common/pose2.h"
+#include "core/filter/sample_set.h"
+#include "core/matching/global_scan_matcher.h"
+
+namespace dsloc {
+
+// When the odometry carries the samples away from the robot (wheels spinning, a frozen encoder),
+// the scan stops agreeing with the dead-reckoning pose (the last published position moved by the
+// odometry) while the samples follow the odometry. When fewer than `below_reliability` percent
+// of the beams agree with that pose, it is matched again in a window of +-window_xy,
+// +-window_theta around it; the match replaces it when the reliability at the match is at least
+// `gain` percentage points higher.
+struct ReRegistrationParams {
+  bool enabled = true;
+  double below_reliability = 90.0;  // %
+  double gain = 10.0;               // percentage points
+  double window_xy = 0.6;           // m
+  // While the odometry reports motion, a match closer to the pose than this is left to the
+  // filter update: a scan taken a moment before its odometry (a delayed scan) disagrees with it
+  // by the motion in between, and taking such a match makes the estimate lag (in the heading
+  // most, while the robot turns). While the odometry reports none (standing, a frozen encoder)
+  // any offset counts.
+  double min_offset = 0.25;  // m
+  // Not within this many scans after the scene counted as dynamic (t4): right after a crowd the
+  // people still near explain the disagreement, not the odometry.
+  int after_dynamic_scans = 20;
+  double window_theta = 8.0 * std::numbers::pi / 180.0;  // rad
+};
+
+// Throws std::invalid_argument naming the key for non-finite or out-of-range values.
+void ValidateReRegistrationParams(const ReRegistrationParams& p);
+
+// The odometry increment of one scan is no motion (below 1 mm and 0.06 deg).
+bool Still(const Pose2& moved);
+
+// The best match of `points` (base_link) in the window around `estimate`; none when no pose of
+// the window scores above 0.
+std::optional<Pose2> WindowMatch(const GlobalScanMatcher& matcher, const std::vector<Vec2>& points,
+                                 const Pose2& estimate, const ReRegistrationParams& p);
+
+// Whether the match is taken (reliabilities in %, `offset` its distance from the estimate in m,
+// `still`: the odometry reported no motion): it gains `gain` points, and the robot is still or
+// the match lies at least min_offset away.
+bool Supersedes(double match_reliability, double estimate_reliability, double offset, bool still,
+                const ReRegistrationParams& p);
+
+// `samples` moved rigidly so that `from` lands on `to` (weights kept): the cloud's shape, which
+// the filter built from the scans so far, moves with the estimate.
+SampleSet Carried(SampleSet samples, const Pose2& from, const Pose2& to);
+
+}  // namespace dsloc

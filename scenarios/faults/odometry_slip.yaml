@@ -1,0 +1,40 @@
+# Odometry slip burst: Jinny tracks its path up the hall from a known start; from 15 s to 18 s the
+# wheels spin and the odometry reports 3 x the motion made. Every sample is predicted 3 x too far
+# and the scan stops agreeing with the dead-reckoning pose (the last published position moved by
+# the odometry). Once more than 10 % of the beams disagree, the localizer matches that pose again
+# in a window around it (re-registration, core/LOCALIZER.md) and carries the samples onto a match
+# at least 0.25 m away that explains the scan better, before the update: the published position
+# (P16) follows the robot through the burst. It is never unknown (P17) and never 0.5 m off.
+# Not yet on every seed: 96 / 97 of seeds 1-100 / 101-200 pass, and 7 of the 200 publish wrong
+# poses (0.5-1.2 m) after a short spell of dead reckoning (scenarios/README.md, Faults).
+world: ../../sim/worlds/exhibition_hall.yaml
+robot: ../../robots/jinny.yaml
+start: [4.0, 6.5, 90]
+seed: 1
+duration: 40
+localization:
+  initial_pose: known
+  # kidnapped.yaml's settings: a robot that does get lost searches the hall as fig6 does.
+  motion_noise: [0.1, 0.1, 0.1, 0.1]
+  roughening_xy: 0.01
+  roughening_deg: 0.3
+  unreliable_roughening: 8
+  resample_ess_fraction: 0.3
+  lost_after_updates: 25
+  augmented_alpha_slow: 0.01
+  augmented_alpha_fast: 0.2
+  spread_candidates: 20
+behaviour:
+  goals: [[4.2, 27.9], [5.0, 8.0]]
+  speed: 0.5
+  explore_speed: 0.4
+faults:
+  - {kind: odometry_slip, from: 15, until: 18, factor: 3}
+expect:
+  published_error: {max_below: 0.5, max_angle_below_deg: 10}
+  markings:
+    - {places: [P5, P7, P12, P16], window: [0, 15]}
+  throughout:
+    - {places: [P5, P12, P16], window: [15, 20]}
+  never: [P17]
+  pose_error: {max_below: 0.5, window: [0, 40]}
