@@ -132,9 +132,11 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     corruption = Corruption(scan, *dead_reckoning_);
     const ReRegistrationParams& rr = params_.re_registration;
     if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
-        corruption > 100.0 - rr.below_reliability && ReRegister(scan, moved)) {
-      step.re_registered = true;
-      corruption = Corruption(scan, *dead_reckoning_);
+        corruption > 100.0 - rr.below_reliability) {
+      if (const std::optional<double> at_match = ReRegister(scan, moved)) {
+        step.re_registered = true;
+        corruption = *at_match;
+      }
     }
   }
   step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);

@@ -70,8 +70,9 @@ class DiscreteStatusLocalizer {
                       LocalizerStep& step);
   const GlobalScanMatcher& Matcher();  // built at its first use
   double Corruption(const LaserScan& scan, const Pose2& pose) const;  // Sec. III-E at `pose`
-  // The dead-reckoning pose matched again; `moved`: the odometry increment since the last scan.
-  bool ReRegister(const LaserScan& scan, const Pose2& moved);
+  // The dead-reckoning pose matched again (`moved`: the odometry increment since the last
+  // scan); the corruption ratio at the new pose when the match was taken, none otherwise.
+  std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted
   bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 

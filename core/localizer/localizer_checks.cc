@@ -38,21 +38,22 @@ double DiscreteStatusLocalizer::Corruption(const LaserScan& scan, const Pose2& p
 // reliability beats the pose's by the gain, carries the samples and the dead-reckoning pose with
 // it before the update: odometry that slipped or froze does not feed the corruption ratio, and
 // the update scores a cloud that covers the robot.
-bool DiscreteStatusLocalizer::ReRegister(const LaserScan& scan, const Pose2& moved) {
+std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
+                                                          const Pose2& moved) {
   const ReRegistrationParams& r = params_.re_registration;
-  if (!r.enabled || !params_.status_switching) return false;
+  if (!r.enabled || !params_.status_switching) return std::nullopt;
   const Pose2 from = *dead_reckoning_;
   const std::optional<Pose2> match = WindowMatch(
       Matcher(), ScanPointsInBase(scan, params_.laser_in_base, params_.ambiguity.match.max_points),
       from, r);
-  if (!match) return false;
+  if (!match) return std::nullopt;
   const double fraction = params_.thresholds.range_error_fraction;
   const std::vector<double> at_from = ReferenceRanges(from, scan);
   const std::vector<double> at_match = ReferenceRanges(*match, scan);
   if (!Supersedes(ReliabilityPercent(InformativeBeams(scan, at_match), at_match, fraction),
                   ReliabilityPercent(InformativeBeams(scan, at_from), at_from, fraction),
                   Distance(*match, from), Still(moved), r)) {
-    return false;
+    return std::nullopt;
   }
   const Pose2 motion = *match * from.Inverse();
   const std::optional<Pose2> best = filter_.best();
@@ -60,7 +61,7 @@ bool DiscreteStatusLocalizer::ReRegister(const LaserScan& scan, const Pose2& mov
                      best ? std::optional<Pose2>(motion * *best) : std::nullopt);
   filter_.ForgetRecentScores();  // the recent scores were of a cloud off the robot
   dead_reckoning_ = *match;
-  return true;
+  return CorruptionPercent(InformativeBeams(scan, at_match), at_match, fraction);
 }
 
 // Beyond the paper: a converged estimate that has not been published yet counts as local only
