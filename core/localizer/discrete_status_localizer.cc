@@ -133,7 +133,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     const ReRegistrationParams& rr = params_.re_registration;
     if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
         corruption > 100.0 - rr.below_reliability) {
-      if (const std::optional<double> at_match = ReRegister(scan, moved)) {
+      if (const std::optional<double> at_match = ReRegister(scan, moved, corruption)) {
         step.re_registered = true;
         corruption = *at_match;
       }
@@ -145,6 +145,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
   scans_since_dynamic_ = step.status.dynamic ? 0 : std::min(scans_since_dynamic_ + 1, 1 << 30);
+  scans_since_re_registration_ = std::min(scans_since_re_registration_ + 1, 1 << 30);
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
   step.update = Marked(places_.risf_asf) ? SensorUpdate::kRisfAsf

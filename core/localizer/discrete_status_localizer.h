@@ -68,11 +68,12 @@ class DiscreteStatusLocalizer {
   bool DueForUpdate(const Pose2& odometry) const;
   bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
                       LocalizerStep& step);
-  const GlobalScanMatcher& Matcher();  // built at its first use
+  const GlobalScanMatcher& Matcher();                                 // built at its first use
   double Corruption(const LaserScan& scan, const Pose2& pose) const;  // Sec. III-E at `pose`
   // The dead-reckoning pose matched again (`moved`: the odometry increment since the last
   // scan); the corruption ratio at the new pose when the match was taken, none otherwise.
-  std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved);
+  std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved,
+                                   double corruption_at_from);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted
   bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 
@@ -91,10 +92,11 @@ class DiscreteStatusLocalizer {
   Rng resample_rng_;
   Rng init_rng_;
   std::optional<Pose2> last_odometry_;
-  std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
-  bool published_ = false;  // the last scan published the localizer's pose (P16)
-  int scans_since_dynamic_ = 1 << 30;  // scans since the scene last counted as dynamic (t4)
-  bool spread_pending_ = false;          // a global start whose first update draws from the scan
+  std::optional<Pose2> dead_reckoning_;        // map frame, from the last known position + odometry
+  bool published_ = false;                     // the last scan published the localizer's pose (P16)
+  int scans_since_dynamic_ = 1 << 30;          // scans since the scene last counted as dynamic (t4)
+  int scans_since_re_registration_ = 1 << 30;  // scans since a re-registration was taken
+  bool spread_pending_ = false;  // a global start whose first update draws from the scan
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;
   // The ambiguity check (built at its first use): whether the position has been published since

@@ -38,8 +38,8 @@ double DiscreteStatusLocalizer::Corruption(const LaserScan& scan, const Pose2& p
 // reliability beats the pose's by the gain, carries the samples and the dead-reckoning pose with
 // it before the update: odometry that slipped or froze does not feed the corruption ratio, and
 // the update scores a cloud that covers the robot.
-std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
-                                                          const Pose2& moved) {
+std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan, const Pose2& moved,
+                                                          double corruption_at_from) {
   const ReRegistrationParams& r = params_.re_registration;
   if (!r.enabled || !params_.status_switching) return std::nullopt;
   const Pose2 from = *dead_reckoning_;
@@ -50,9 +50,14 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
   const double fraction = params_.thresholds.range_error_fraction;
   const std::vector<double> at_from = ReferenceRanges(from, scan);
   const std::vector<double> at_match = ReferenceRanges(*match, scan);
-  if (!Supersedes(ReliabilityPercent(InformativeBeams(scan, at_match), at_match, fraction),
-                  ReliabilityPercent(InformativeBeams(scan, at_from), at_from, fraction),
-                  Distance(*match, from), Still(moved), r)) {
+  const MatchEvidence evidence{
+      ReliabilityPercent(InformativeBeams(scan, at_match), at_match, fraction),
+      ReliabilityPercent(InformativeBeams(scan, at_from), at_from, fraction),
+      Distance(*match, from),
+      Still(moved),
+      corruption_at_from > params_.thresholds.corruption_percent,
+      scans_since_re_registration_ <= r.fault_scans};
+  if (!Supersedes(evidence, r)) {
     return std::nullopt;
   }
   const Pose2 motion = *match * from.Inverse();
@@ -61,6 +66,7 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
                      best ? std::optional<Pose2>(motion * *best) : std::nullopt);
   filter_.ForgetRecentScores();  // the recent scores were of a cloud off the robot
   dead_reckoning_ = *match;
+  scans_since_re_registration_ = 0;
   return CorruptionPercent(InformativeBeams(scan, at_match), at_match, fraction);
 }
 

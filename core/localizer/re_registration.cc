@@ -11,9 +11,9 @@ namespace {
 
 void RequireIn(double v, double lo, double hi, const char* key) {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    throw std::invalid_argument(std::string("re_registration ") + key +
-                                ": expected a number in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "], got " + std::to_string(v));
+    throw std::invalid_argument(std::string("re_registration ") + key + ": expected a number in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                                std::to_string(v));
   }
 }
 
@@ -28,6 +28,11 @@ void ValidateReRegistrationParams(const ReRegistrationParams& p) {
     throw std::invalid_argument(
         "re_registration after_dynamic_scans: expected an integer in [0, 100000], got " +
         std::to_string(p.after_dynamic_scans));
+  }
+  if (p.fault_scans < 0 || p.fault_scans > 100000) {
+    throw std::invalid_argument(
+        "re_registration fault_scans: expected an integer in [0, 100000], got " +
+        std::to_string(p.fault_scans));
   }
   RequireIn(p.window_theta, 0.0, 1.0, "window_theta");
 }
@@ -44,9 +49,9 @@ std::optional<Pose2> WindowMatch(const GlobalScanMatcher& matcher, const std::ve
   return m->pose;
 }
 
-bool Supersedes(double match_reliability, double estimate_reliability, double offset, bool still,
-                const ReRegistrationParams& p) {
-  return match_reliability >= estimate_reliability + p.gain && (still || offset >= p.min_offset);
+bool Supersedes(const MatchEvidence& e, const ReRegistrationParams& p) {
+  return e.match_reliability >= e.estimate_reliability + p.gain &&
+         (e.still || e.offset >= p.min_offset || (e.dynamic_at_estimate && e.recent_fault));
 }
 
 SampleSet Carried(SampleSet samples, const Pose2& from, const Pose2& to) {

@@ -28,8 +28,11 @@ struct ReRegistrationParams {
   // filter update: a scan taken a moment before its odometry (a delayed scan) disagrees with it
   // by the motion in between, and taking such a match makes the estimate lag (in the heading
   // most, while the robot turns). While the odometry reports none (standing, a frozen encoder)
-  // any offset counts.
+  // any offset counts; so it does when the scan counts as dynamic at the pose within
+  // `fault_scans` scans of a match taken (a delayed scan lags by a near, steady offset that never
+  // reaches min_offset; slipping wheels drift past it again and again).
   double min_offset = 0.25;  // m
+  int fault_scans = 10;
   // Not within this many scans after the scene counted as dynamic (t4): right after a crowd the
   // people still near explain the disagreement, not the odometry.
   int after_dynamic_scans = 20;
@@ -47,11 +50,24 @@ bool Still(const Pose2& moved);
 std::optional<Pose2> WindowMatch(const GlobalScanMatcher& matcher, const std::vector<Vec2>& points,
                                  const Pose2& estimate, const ReRegistrationParams& p);
 
-// Whether the match is taken (reliabilities in %, `offset` its distance from the estimate in m,
-// `still`: the odometry reported no motion): it gains `gain` points, and the robot is still or
-// the match lies at least min_offset away.
-bool Supersedes(double match_reliability, double estimate_reliability, double offset, bool still,
-                const ReRegistrationParams& p);
+// How the match relates to the estimate: the paper's reliability at both (%), the match's
+// distance from the estimate (m), whether the odometry reported no motion, and whether the scan
+// counts as dynamic at the estimate (its corruption ratio above the threshold of t4), and whether
+// a match was taken within the last fault_scans scans (the odometry is known to be failing).
+struct MatchEvidence {
+  double match_reliability = 0.0;
+  double estimate_reliability = 0.0;
+  double offset = 0.0;
+  bool still = false;
+  bool dynamic_at_estimate = false;
+  bool recent_fault = false;
+};
+
+// Whether the match is taken: it gains `gain` points, and the robot is still, or the match lies
+// at least min_offset away, or the odometry was caught failing a moment ago and refusing the
+// match would cost the published position (the scan counts as dynamic at the estimate, so the
+// net would leave P16 for dead reckoning on the very odometry the scan contradicts).
+bool Supersedes(const MatchEvidence& e, const ReRegistrationParams& p);
 
 // `samples` moved rigidly so that `from` lands on `to` (weights kept): the cloud's shape, which
 // the filter built from the scans so far, moves with the estimate.

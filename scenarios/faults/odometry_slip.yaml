@@ -3,10 +3,9 @@
 # and the scan stops agreeing with the dead-reckoning pose (the last published position moved by
 # the odometry). Once more than 10 % of the beams disagree, the localizer matches that pose again
 # in a window around it (re-registration, core/LOCALIZER.md) and carries the samples onto a match
-# at least 0.25 m away that explains the scan better, before the update: the published position
-# (P16) follows the robot through the burst. It is never unknown (P17) and never 0.5 m off.
-# Not yet on every seed: 96 / 97 of seeds 1-100 / 101-200 pass, and 7 of the 200 publish wrong
-# poses (0.5-1.2 m) after a short spell of dead reckoning (scenarios/README.md, Faults).
+# at least 0.25 m away that explains the scan better, before the update (a nearer one, once the
+# fault has shown, when the scan would otherwise count as dynamic): the published position (P16)
+# follows the robot through the burst. It is never unknown (P17) and never 0.5 m off.
 world: ../../sim/worlds/exhibition_hall.yaml
 robot: ../../robots/jinny.yaml
 start: [4.0, 6.5, 90]

@@ -62,12 +62,16 @@ TEST(ReRegistration, CarriedMovesTheEstimateOntoTheMatchAndKeepsTheCloudsShape) 
   EXPECT_DOUBLE_EQ(moved[1].weight, 0.75);
 }
 
-TEST(ReRegistration, SupersedesByTheGainAndWhileMovingOnlyFarEnough) {
+TEST(ReRegistration, SupersedesByTheGainAndWhileMovingOnlyFarEnoughOrInAFault) {
   const ReRegistrationParams p;  // gain 10 points, 0.25 m while moving
-  EXPECT_TRUE(Supersedes(80.0, 70.0, 0.3, false, p));
-  EXPECT_FALSE(Supersedes(79.9, 70.0, 0.3, false, p)) << "below the gain";
-  EXPECT_FALSE(Supersedes(95.0, 70.0, 0.2, false, p)) << "near, while moving: the update's";
-  EXPECT_TRUE(Supersedes(95.0, 70.0, 0.05, true, p)) << "still: any offset";
+  EXPECT_TRUE(Supersedes({80.0, 70.0, 0.3, false, false, false}, p));
+  EXPECT_FALSE(Supersedes({79.9, 70.0, 0.3, false, false, false}, p)) << "below the gain";
+  EXPECT_FALSE(Supersedes({95.0, 70.0, 0.2, false, false, false}, p)) << "near: the update's";
+  EXPECT_TRUE(Supersedes({95.0, 70.0, 0.05, true, false, false}, p)) << "still: any offset";
+  EXPECT_FALSE(Supersedes({95.0, 45.0, 0.2, false, true, false}, p)) << "dynamic, no fault seen";
+  EXPECT_FALSE(Supersedes({95.0, 70.0, 0.2, false, false, true}, p)) << "fault seen, static";
+  EXPECT_TRUE(Supersedes({95.0, 45.0, 0.2, false, true, true}, p)) << "dynamic in a fault";
+  EXPECT_FALSE(Supersedes({50.0, 45.0, 0.3, false, true, true}, p)) << "in a fault, no gain";
 }
 
 TEST(ReRegistration, StillIsNoReportedMotion) {
@@ -87,8 +91,8 @@ double WorstPublishedError(double factor, bool re_registration, bool* left_p16) 
   p.re_registration.enabled = re_registration;
   Pose2 truth{1.5, 2.0, 0.0}, odometry = truth;
   LoadedPetriNet net = LoadLocalizationNet();
-  DiscreteStatusLocalizer loc(room, std::nullopt, std::move(net.net), std::move(net.initial), p,
-                              11, truth);
+  DiscreteStatusLocalizer loc(room, std::nullopt, std::move(net.net), std::move(net.initial), p, 11,
+                              truth);
   double worst = 0.0;
   *left_p16 = false;
   for (int i = 0; i < 50; ++i) {
