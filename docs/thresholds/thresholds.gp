@@ -1,4 +1,4 @@
-# dsloc sweep report plot of scenarios/sweeps/thresholds.yaml (spec f4f9c9a592b83a34). Restyle at will, then: gnuplot thresholds.gp (from this folder)
+# dsloc sweep report plot of /work/main/scenarios/sweeps/thresholds.yaml (spec f4f9c9a592b83a34). Restyle at will, then: gnuplot thresholds.gp (from this folder)
 if (!exists("dat")) dat = "thresholds.dat"
 if (!exists("png")) png = "thresholds.png"
 if (!exists("svg")) svg = "thresholds.svg"
@@ -7,7 +7,7 @@ set grid front lc rgb "#dddddd"
 do for [t = 1:2] {
   if (t == 1) { set terminal pngcairo noenhanced size 1120,880 font ",9"; set output png }
   if (t == 2) { set terminal svg noenhanced size 1120,880 font "sans,9"; set output svg }
-  set multiplot layout 2,2 title "dsloc sweep scenarios/sweeps/thresholds.yaml"
+  set multiplot layout 2,2 title "dsloc sweep /work/main/scenarios/sweeps/thresholds.yaml"
   set xrange [25:75]; set yrange [25:75]
   set xtics (30, 40, 50, 60, 70); set ytics (30, 40, 50, 60, 70)
   set xlabel "thresholds.corruption_percent"; set ylabel "thresholds.reliability_percent"
