@@ -71,7 +71,8 @@ class DiscreteStatusLocalizer {
   const GlobalScanMatcher& Matcher();                                 // built at its first use
   double Corruption(const LaserScan& scan, const Pose2& pose) const;  // Sec. III-E at `pose`
   // The dead-reckoning pose matched again (`moved`: the odometry increment since the last
-  // scan); the corruption ratio at the new pose when the match was taken, none otherwise.
+  // scan, `corruption_at_from`: the scan's corruption ratio at that pose); the corruption ratio
+  // at the new pose when the match was taken, none otherwise.
   std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved,
                                    double corruption_at_from);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted

@@ -50,6 +50,12 @@ TEST(ReRegistration, RejectsOutOfRangeAndNonFiniteValuesNamingTheKey) {
   p = {};
   p.window_xy = -0.1;
   EXPECT_THAT(message(p), HasSubstr("window_xy"));
+  p = {};
+  p.fault_scans = -1;
+  EXPECT_THAT(message(p), HasSubstr("fault_scans"));
+  p = {};
+  p.after_dynamic_scans = 100001;
+  EXPECT_THAT(message(p), HasSubstr("after_dynamic_scans"));
 }
 
 TEST(ReRegistration, CarriedMovesTheEstimateOntoTheMatchAndKeepsTheCloudsShape) {
