@@ -1,2 +1,3 @@
-# Poses, twists, laser scans, seeded random streams, weight normalisation, trajectory error, word hash.
-dsloc_library(dsloc_common SOURCES random.cc weights.cc word_hash.cc)
+# Poses, twists, laser scans, seeded random streams, weight normalisation, trajectory error, word hash,
+# range checks of option values.
+dsloc_library(dsloc_common SOURCES random.cc range_check.cc weights.cc word_hash.cc)

@@ -5,33 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
+#include "core/common/range_check.h"
+
 namespace dsloc {
-namespace {
-
-void RequireIn(double v, double lo, double hi, const char* key) {
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    throw std::invalid_argument(std::string("ambiguity ") + key + ": expected a number in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(v));
-  }
-}
-
-}  // namespace
 
 void ValidateAmbiguityParams(const AmbiguityParams& p) {
-  RequireIn(p.rival_floor, 0.0, 1.0, "rival_floor");
-  RequireIn(p.evidence, 0.0, 1000.0, "evidence");
-  RequireIn(p.radius, 0.0, 100.0, "radius");
-  RequireIn(p.angle, 0.0, 3.1416, "angle");
-  RequireIn(p.agree_xy, 0.0, 100.0, "agree_xy");
-  RequireIn(p.agree_theta, 0.0, 3.1416, "agree_theta");
-  if (p.confirmations < 1 || p.confirmations > 1000) {
-    throw std::invalid_argument("ambiguity confirmations: expected an integer in [1, 1000], got " +
-                                std::to_string(p.confirmations));
-  }
+  RequireNumberIn(p.rival_floor, 0.0, 1.0, "ambiguity rival_floor");
+  RequireNumberIn(p.evidence, 0.0, 1000.0, "ambiguity evidence");
+  RequireNumberIn(p.radius, 0.0, 100.0, "ambiguity radius");
+  RequireNumberIn(p.angle, 0.0, 3.1416, "ambiguity angle");
+  RequireNumberIn(p.agree_xy, 0.0, 100.0, "ambiguity agree_xy");
+  RequireNumberIn(p.agree_theta, 0.0, 3.1416, "ambiguity agree_theta");
+  RequireIntegerIn(p.confirmations, 1, 1000, "ambiguity confirmations");
   ValidateGlobalMatchParams(p.match);
 }
 

@@ -129,11 +129,13 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double corruption = kUnknown;
   if (dead_reckoning_) {
-    corruption = Corruption(scan, *dead_reckoning_);
+    const std::vector<double> at_dead_reckoning = ReferenceRanges(*dead_reckoning_, scan);
+    corruption = CorruptionPercent(InformativeBeams(scan, at_dead_reckoning), at_dead_reckoning,
+                                   th.range_error_fraction);
     const ReRegistrationParams& rr = params_.re_registration;
     if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
         corruption > 100.0 - rr.below_reliability) {
-      if (const std::optional<double> at_match = ReRegister(scan, moved, corruption)) {
+      if (const std::optional<double> at_match = ReRegister(scan, moved, at_dead_reckoning)) {
         step.re_registered = true;
         corruption = *at_match;
       }

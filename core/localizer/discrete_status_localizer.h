@@ -68,13 +68,12 @@ class DiscreteStatusLocalizer {
   bool DueForUpdate(const Pose2& odometry) const;
   bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
                       LocalizerStep& step);
-  const GlobalScanMatcher& Matcher();                                 // built at its first use
-  double Corruption(const LaserScan& scan, const Pose2& pose) const;  // Sec. III-E at `pose`
+  const GlobalScanMatcher& Matcher();  // built at its first use
   // The dead-reckoning pose matched again (`moved`: the odometry increment since the last
-  // scan, `corruption_at_from`: the scan's corruption ratio at that pose); the corruption ratio
-  // at the new pose when the match was taken, none otherwise.
+  // scan, `at_from`: the map's ranges at that pose); the corruption ratio at the new pose when
+  // the match was taken, none otherwise.
   std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved,
-                                   double corruption_at_from);
+                                   const std::vector<double>& at_from);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted
   bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 

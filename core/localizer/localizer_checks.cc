@@ -26,12 +26,6 @@ const GlobalScanMatcher& DiscreteStatusLocalizer::Matcher() {
   return *matcher_;
 }
 
-double DiscreteStatusLocalizer::Corruption(const LaserScan& scan, const Pose2& pose) const {
-  const std::vector<double> ref = ReferenceRanges(pose, scan);
-  return CorruptionPercent(InformativeBeams(scan, ref), ref,
-                           params_.thresholds.range_error_fraction);
-}
-
 // Beyond the paper: the position was published on the last scan, and the scan disagrees with
 // the dead-reckoning pose (that position moved by the odometry) in more beams than the
 // re-registration level allows. The best match in a window around that pose, when its
@@ -39,7 +33,7 @@ double DiscreteStatusLocalizer::Corruption(const LaserScan& scan, const Pose2& p
 // it before the update: odometry that slipped or froze does not feed the corruption ratio, and
 // the update scores a cloud that covers the robot.
 std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan, const Pose2& moved,
-                                                          double corruption_at_from) {
+                                                          const std::vector<double>& at_from) {
   const ReRegistrationParams& r = params_.re_registration;
   if (!r.enabled || !params_.status_switching) return std::nullopt;
   const Pose2 from = *dead_reckoning_;
@@ -48,14 +42,15 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
       from, r);
   if (!match) return std::nullopt;
   const double fraction = params_.thresholds.range_error_fraction;
-  const std::vector<double> at_from = ReferenceRanges(from, scan);
   const std::vector<double> at_match = ReferenceRanges(*match, scan);
+  const LaserScan seen_from = InformativeBeams(scan, at_from);
+  const LaserScan seen_match = InformativeBeams(scan, at_match);
   const MatchEvidence evidence{
-      ReliabilityPercent(InformativeBeams(scan, at_match), at_match, fraction),
-      ReliabilityPercent(InformativeBeams(scan, at_from), at_from, fraction),
+      ReliabilityPercent(seen_match, at_match, fraction),
+      ReliabilityPercent(seen_from, at_from, fraction),
       Distance(*match, from),
       Still(moved),
-      corruption_at_from > params_.thresholds.corruption_percent,
+      CorruptionPercent(seen_from, at_from, fraction) > params_.thresholds.corruption_percent,
       scans_since_re_registration_ <= r.fault_scans};
   if (!Supersedes(evidence, r)) {
     return std::nullopt;
@@ -67,7 +62,7 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
   filter_.ForgetRecentScores();  // the recent scores were of a cloud off the robot
   dead_reckoning_ = *match;
   scans_since_re_registration_ = 0;
-  return CorruptionPercent(InformativeBeams(scan, at_match), at_match, fraction);
+  return CorruptionPercent(seen_match, at_match, fraction);
 }
 
 // Beyond the paper: a converged estimate that has not been published yet counts as local only

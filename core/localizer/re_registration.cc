@@ -3,38 +3,19 @@
 #include "core/localizer/re_registration.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/common/range_check.h"
 
 namespace dsloc {
-namespace {
-
-void RequireIn(double v, double lo, double hi, const char* key) {
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    throw std::invalid_argument(std::string("re_registration ") + key + ": expected a number in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(v));
-  }
-}
-
-}  // namespace
 
 void ValidateReRegistrationParams(const ReRegistrationParams& p) {
-  RequireIn(p.below_reliability, 0.0, 100.0, "below_reliability");
-  RequireIn(p.gain, 0.0, 100.0, "gain");
-  RequireIn(p.window_xy, 0.0, 5.0, "window_xy");
-  RequireIn(p.min_offset, 0.0, 5.0, "min_offset");
-  if (p.after_dynamic_scans < 0 || p.after_dynamic_scans > 100000) {
-    throw std::invalid_argument(
-        "re_registration after_dynamic_scans: expected an integer in [0, 100000], got " +
-        std::to_string(p.after_dynamic_scans));
-  }
-  if (p.fault_scans < 0 || p.fault_scans > 100000) {
-    throw std::invalid_argument(
-        "re_registration fault_scans: expected an integer in [0, 100000], got " +
-        std::to_string(p.fault_scans));
-  }
-  RequireIn(p.window_theta, 0.0, 1.0, "window_theta");
+  RequireNumberIn(p.below_reliability, 0.0, 100.0, "re_registration below_reliability");
+  RequireNumberIn(p.gain, 0.0, 100.0, "re_registration gain");
+  RequireNumberIn(p.window_xy, 0.0, 5.0, "re_registration window_xy");
+  RequireNumberIn(p.min_offset, 0.0, 5.0, "re_registration min_offset");
+  RequireIntegerIn(p.after_dynamic_scans, 0, 100000, "re_registration after_dynamic_scans");
+  RequireIntegerIn(p.fault_scans, 0, 100000, "re_registration fault_scans");
+  RequireNumberIn(p.window_theta, 0.0, 1.0, "re_registration window_theta");
 }
 
 bool Still(const Pose2& moved) {

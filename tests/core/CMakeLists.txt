@@ -3,6 +3,7 @@ dsloc_add_test(dsloc_core_tests SANITIZE
   SOURCES
     common/pose2_test.cc
     common/random_test.cc
+    common/range_check_test.cc
     common/word_hash_test.cc
     features/feature_map_test.cc
     filter/motion_model_test.cc
