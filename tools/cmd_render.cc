@@ -35,6 +35,8 @@ struct RenderOptions {
   std::string frames_dir;
   std::optional<double> snapshot;
   std::string codec = "avc1";
+  std::string preset = VideoSpec{}.preset;
+  int encoder_threads = 0;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   bool no_progress = false;
@@ -129,7 +131,7 @@ int RunRenderCommand(const RenderOptions& o) {
   if (o.output.empty() && o.frames_dir.empty()) {
     throw InputError("nothing to write: give -o VIDEO.mp4 and/or --frames-dir DIR");
   }
-  const VideoSpec spec{o.output, o.codec, o.fps, w, h};
+  const VideoSpec spec{o.output, o.codec, o.fps, w, h, o.preset, o.encoder_threads};
   if (!o.output.empty()) {
     const std::string problem = VideoSpecProblem(spec);
     if (!problem.empty()) throw InputError(problem);
@@ -196,6 +198,11 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--snapshot", opts->snapshot, "Write one PNG (-o FILE.png) at this time (s)");
   sub->add_option("--codec", opts->codec,
                   "avc1 (default: H.264, plays in browsers), mp4v (MPEG-4 Part 2) or mjpg");
+  sub->add_option("--preset", opts->preset,
+                  "H.264 speed preset, ultrafast ... veryslow: slower compresses better (default " +
+                      VideoSpec{}.preset + ")");
+  sub->add_option("--encoder-threads", opts->encoder_threads,
+                  "Encoder threads, 0 (default): the encoder chooses");
   AddSeedOption(sub, opts->seed, "Override the scenario's seed");
   sub->add_option("--duration", opts->duration, "Override the simulated duration (s)");
   sub->add_flag("--no-progress", opts->no_progress, "No progress bar on stderr");

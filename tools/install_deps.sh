@@ -10,7 +10,7 @@ packages=(
   libbox2d-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpugixml-dev
-  libosmesa6-dev
+  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libsqlite3-dev parallel
   nlohmann-json3-dev graphviz
   libzstd-dev

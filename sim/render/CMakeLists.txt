@@ -1,11 +1,13 @@
-# dsloc_render: off-screen frames of a run (OSMesa/llvmpipe GL scene, OpenCV text and video).
+# dsloc_render: off-screen frames of a run (OSMesa/llvmpipe GL scene, OpenCV text, FFmpeg video).
 # The only target that links GL; nothing below sim/render includes GL headers.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(Threads REQUIRED)
 add_library(dsloc_render STATIC)
 target_sources(dsloc_render PRIVATE
   frame_pipeline.cc
   frame_renderer.cc
+  ffmpeg_encoder.cc
   mp4_faststart.cc
   net_categories.cc
   net_panel.cc
@@ -18,6 +20,5 @@ target_sources(dsloc_render PRIVATE
   world_geometry.cc
 )
 target_link_libraries(dsloc_render
-  PUBLIC dsloc_sim dsloc_core_io opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
-         Threads::Threads
-  PRIVATE PkgConfig::OSMESA dsloc_warnings)
+  PUBLIC dsloc_sim dsloc_core_io opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV dsloc_warnings)

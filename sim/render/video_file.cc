@@ -1,5 +1,5 @@
-// An MP4 (or MKV/AVI) file written through OpenCV's VideoWriter with the FFmpeg backend.
-// Source: OpenCV videoio (cv::VideoWriter, CAP_FFMPEG).
+// An MP4 (or MKV/AVI) file written through FFmpeg (sim/render/ffmpeg_encoder.h) under a temporary
+// name. Source: sim/render/README.md (video_file.h).
 #include "sim/render/video_file.h"
 
 #include <unistd.h>
@@ -7,11 +7,12 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/videoio.hpp>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
+#include "sim/render/ffmpeg_encoder.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/mp4_faststart.h"
 
@@ -20,17 +21,22 @@ namespace {
 
 constexpr std::array<const char*, 5> kContainers = {".mp4", ".m4v", ".mov", ".mkv", ".avi"};
 
-int FourccOf(const std::string& codec) {
-  if (codec == "mp4v") return cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  if (codec == "avc1") return cv::VideoWriter::fourcc('a', 'v', 'c', '1');
-  if (codec == "mjpg") return cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  return 0;
+constexpr std::array<const char*, 10> kPresets = {"ultrafast", "superfast", "veryfast", "faster",
+                                                  "fast",      "medium",    "slow",     "slower",
+                                                  "veryslow",  "placebo"};
+
+// The FFmpeg encoder behind a codec name; empty for an unknown name.
+std::string EncoderOf(const std::string& codec) {
+  if (codec == "avc1") return "libx264";
+  if (codec == "mp4v") return "mpeg4";
+  if (codec == "mjpg") return "mjpeg";
+  return "";
 }
 
 }  // namespace
 
 struct VideoFile::Impl {
-  cv::VideoWriter writer;
+  std::unique_ptr<FfmpegEncoder> encoder;
 };
 
 std::string CodecDescription(const std::string& codec) {
@@ -52,8 +58,19 @@ std::string VideoSpecProblem(const VideoSpec& spec) {
     return "video file " + spec.path +
            ": unknown container extension (use .mp4, .m4v, .mov, .mkv or .avi)";
   }
-  if (FourccOf(spec.codec) == 0) {
+  if (EncoderOf(spec.codec).empty()) {
     return "unknown codec '" + spec.codec + "' (use mp4v, avc1 or mjpg)";
+  }
+  bool preset = false;
+  for (const char* p : kPresets) preset = preset || spec.preset == p;
+  if (!preset) {
+    return "unknown H.264 preset '" + spec.preset +
+           "' (use ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow "
+           "or placebo)";
+  }
+  if (spec.threads < 0 || spec.threads > kMaxEncoderThreads) {
+    return "encoder threads must be an integer in [0, " + std::to_string(kMaxEncoderThreads) +
+           "] (0: the encoder chooses)";
   }
   if (!(spec.fps > 0.0) || !std::isfinite(spec.fps) || spec.fps > 1000.0) {
     return "fps must be a finite number in (0, 1000]";
@@ -89,37 +106,48 @@ VideoFile::VideoFile(const VideoSpec& spec) : impl_(std::make_unique<Impl>()), s
   if (::access(dir.c_str(), W_OK) != 0) {
     throw InputError("cannot write " + spec.path + ": folder " + dir.string() + " is not writable");
   }
-  impl_->writer.open(temp_, cv::CAP_FFMPEG, FourccOf(spec.codec), spec.fps,
-                     cv::Size(spec.width, spec.height), true);
-  if (!impl_->writer.isOpened()) {
+  const std::string encoder = EncoderOf(spec.codec);
+  try {
+    impl_->encoder = std::make_unique<FfmpegEncoder>(
+        EncoderSpec{temp_, encoder, spec.fps, spec.width, spec.height,
+                    spec.codec == "avc1" ? spec.preset : std::string(), spec.threads});
+  } catch (const std::runtime_error& e) {
+    impl_->encoder.reset();
     std::filesystem::remove(temp_, ec);
     if (spec.codec == "avc1") {
-      throw InputError("cannot write " + spec.path +
-                       ": OpenCV's FFmpeg backend has no H.264 encoder (avc1); install an FFmpeg "
-                       "with libx264 (Debian 12: libavcodec59), or write MPEG-4 Part 2 with "
-                       "--codec mp4v (plays in VLC, not in browsers)");
+      throw InputError("cannot write " + spec.path + ": " + e.what() +
+                       "; H.264 (avc1) needs an FFmpeg with libx264 (Debian 12: libavcodec59), "
+                       "or write MPEG-4 Part 2 with --codec mp4v (plays in VLC, not in browsers)");
     }
-    throw InputError("cannot open a " + spec.codec + " video encoder for " + spec.path +
-                     " (codec not available in this OpenCV/FFmpeg build, or container mismatch)");
+    throw InputError("cannot open a " + spec.codec + " video encoder for " + spec.path + ": " +
+                     e.what() +
+                     " (codec not available in this FFmpeg build, or container mismatch)");
   }
 }
 
 VideoFile::~VideoFile() {
   if (!committed_) {
-    impl_->writer.release();
+    impl_->encoder.reset();
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
   }
 }
 
 void VideoFile::Write(const cv::Mat& bgr) {
-  impl_->writer.write(bgr);
+  impl_->encoder->Write(bgr);
   ++frames_;
 }
 
 void VideoFile::Commit() {
-  impl_->writer.release();
   std::error_code ec;
+  try {
+    impl_->encoder->Finish();
+  } catch (const std::runtime_error& e) {
+    impl_->encoder.reset();
+    std::filesystem::remove(temp_, ec);
+    throw InputError("cannot write " + spec_.path + ": " + e.what());
+  }
+  impl_->encoder.reset();
   // OpenCV's FFmpeg writer puts the metadata last; browsers start sooner with it first.
   const std::string ext = std::filesystem::path(spec_.path).extension().string();
   if (ext == ".mp4" || ext == ".m4v" || ext == ".mov") {

@@ -1,6 +1,6 @@
-// An MP4 (or MKV/AVI) file written by OpenCV's VideoWriter (FFmpeg backend) into a temporary name
-// renamed on Commit, so a failed run never leaves a partial file in place of an existing one.
-// Source: OpenCV videoio (cv::VideoWriter, CAP_FFMPEG); sim/render/README.md (video_file.h).
+// An MP4 (or MKV/AVI) file written through FFmpeg into a temporary name renamed on Commit, so a
+// failed run never leaves a partial file in place of an existing one.
+// Source: FFmpeg libavcodec/libavformat (sim/render/ffmpeg_encoder.h); sim/render/README.md.
 #pragma once
 
 #include <cstdint>
@@ -17,10 +17,16 @@ struct VideoSpec {
   std::string codec = "avc1";
   double fps = 30.0;
   int width = 1280, height = 720;
+  // H.264 only: x264's speed preset (ultrafast ... placebo; slower presets compress better).
+  // ultrafast writes Constrained Baseline, which every browser plays.
+  std::string preset = "ultrafast";
+  int threads = 0;  // encoder threads in [0, kMaxEncoderThreads]; 0: the encoder chooses
 };
 
-// Empty when `spec` names a known container and codec, a positive finite fps and a valid size;
-// else the reason (checked before any simulation work).
+constexpr int kMaxEncoderThreads = 64;
+
+// Empty when `spec` names a known container, codec and preset, a positive finite fps, a thread
+// count in range and a valid size; else the reason (checked before any simulation work).
 std::string VideoSpecProblem(const VideoSpec& spec);
 
 // What a codec name writes, for messages: "H.264" (avc1), "MPEG-4 Part 2" (mp4v), "Motion JPEG"

@@ -1,6 +1,6 @@
-// Benchmark: frames per second of render + MP4 (mp4v) encode at 1280x720 of the real closed-loop
-// fig6_global_to_local state: 1000 samples (global search), Jinny's 181-beam scan with corrupted
-// flags, marking, measures, goals (figures in PERFORMANCE.md). Source: dsloc.
+// Benchmark: frames per second of render + MP4 (H.264, MPEG-4 Part 2) encode at 1280x720 of the
+// closed-loop fig6_global_to_local state: 1000 samples (global search), Jinny's 181-beam scan with
+// corrupted flags, marking, measures, goals (figures in PERFORMANCE.md). Source: dsloc.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -86,14 +86,14 @@ void BM_Overlay(benchmark::State& state) {
   SetFps(state);
 }
 
-// mp4v encoding of already rendered frames.
-void BM_Encode(benchmark::State& state) {
+// Encoding of already rendered frames.
+void BM_Encode(benchmark::State& state, const char* codec, const char* preset) {
   FrameRenderer r(kW, kH);
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 30; ++k) frames.push_back(r.Render(Contents()[static_cast<std::size_t>(k)]));
   const std::string path = TempVideo();
   {
-    VideoFile video({path, "mp4v", 30.0, kW, kH});
+    VideoFile video({path, codec, 30.0, kW, kH, preset, static_cast<int>(state.range(0))});
     std::size_t i = 0;
     for (auto _ : state) video.Write(frames[i++ % frames.size()]);
   }
@@ -101,11 +101,11 @@ void BM_Encode(benchmark::State& state) {
 }
 
 // Everything on one thread: render, overlay, encode.
-void BM_RenderEncodeSerial(benchmark::State& state) {
+void BM_RenderEncodeSerial(benchmark::State& state, const char* codec, const char* preset) {
   FrameRenderer r(kW, kH);
   const std::string path = TempVideo();
   {
-    VideoFile video({path, "mp4v", 30.0, kW, kH});
+    VideoFile video({path, codec, 30.0, kW, kH, preset, static_cast<int>(state.range(0))});
     std::size_t i = 0;
     for (auto _ : state) video.Write(r.Render(Contents()[i++ % kFrames]));
   }
@@ -113,14 +113,14 @@ void BM_RenderEncodeSerial(benchmark::State& state) {
 }
 
 // The dsloc render path: GL on this thread, overlay + encode on the pipeline's worker.
-void BM_RenderEncodePipelined(benchmark::State& state) {
+void BM_RenderEncodePipelined(benchmark::State& state, const char* codec, const char* preset) {
   FrameRenderer r(kW, kH);
   const std::string path = TempVideo();
   {
-    VideoFile video({path, "mp4v", 30.0, kW, kH});
+    VideoFile video({path, codec, 30.0, kW, kH, preset, static_cast<int>(state.range(0))});
     FramePipeline pipeline(
         r, [&](std::int64_t, const cv::Mat& bgr) { video.Write(bgr); },
-        static_cast<int>(state.range(0)));
+        static_cast<int>(state.range(1)));
     std::size_t i = 0;
     for (auto _ : state) pipeline.Submit(Contents()[i++ % kFrames]);
     pipeline.Finish();
@@ -130,9 +130,23 @@ void BM_RenderEncodePipelined(benchmark::State& state) {
 
 BENCHMARK(BM_Scene)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Encode)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RenderEncodeSerial)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RenderEncodePipelined)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Arguments: encoder threads (0: the encoder chooses), then the pipeline depth.
+#define DSLOC_VIDEO_BENCH(fn, name, codec, preset, ...) \
+  BENCHMARK_CAPTURE(fn, name, codec, preset)            \
+      ->Args(__VA_ARGS__)                               \
+      ->Unit(benchmark::kMillisecond)                   \
+      ->UseRealTime()
+DSLOC_VIDEO_BENCH(BM_Encode, avc1_superfast, "avc1", "superfast", {0});
+DSLOC_VIDEO_BENCH(BM_Encode, avc1_ultrafast, "avc1", "ultrafast", {0});
+DSLOC_VIDEO_BENCH(BM_Encode, avc1_medium, "avc1", "medium", {0});
+DSLOC_VIDEO_BENCH(BM_Encode, mp4v, "mp4v", "superfast", {0});
+DSLOC_VIDEO_BENCH(BM_RenderEncodeSerial, avc1_superfast, "avc1", "superfast", {0});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, avc1_superfast, "avc1", "superfast", {0, 3});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, avc1_superfast, "avc1", "superfast", {1, 3});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, avc1_superfast, "avc1", "superfast", {2, 3});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, avc1_ultrafast, "avc1", "ultrafast", {0, 3});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, avc1_medium, "avc1", "medium", {0, 3});
+DSLOC_VIDEO_BENCH(BM_RenderEncodePipelined, mp4v, "mp4v", "superfast", {0, 3});
 
 }  // namespace
 }  // namespace dsloc

@@ -145,6 +145,10 @@ TEST_F(VideoPipelineTest, BadSpecsAreInputErrors) {
   EXPECT_NE(VideoSpecProblem({Temp("a.mp4"), "mp4v", 0.0, 320, 180}), "");
   EXPECT_NE(VideoSpecProblem({Temp("a.mp4"), "mp4v", 30.0, 321, 180}), "");
   EXPECT_EQ(VideoSpecProblem({Temp("a.mp4"), "mp4v", 30.0, 320, 180}), "");
+  EXPECT_NE(VideoSpecProblem({Temp("a.mp4"), "avc1", 30.0, 320, 180, "fastest"}), "");
+  EXPECT_NE(VideoSpecProblem({Temp("a.mp4"), "avc1", 30.0, 320, 180, "medium", -1}), "");
+  EXPECT_NE(VideoSpecProblem({Temp("a.mp4"), "avc1", 30.0, 320, 180, "medium", 65}), "");
+  EXPECT_EQ(VideoSpecProblem({Temp("a.mp4"), "avc1", 30.0, 320, 180, "veryslow", 64}), "");
   EXPECT_THROW(VideoFile({"/nonexistent-dir/a.mp4", "mp4v", 30.0, 320, 180}), InputError);
   EXPECT_THROW(VideoFile({Temp("a.mp4"), "bogus", 30.0, 320, 180}), InputError);
 }

@@ -1,0 +1,148 @@
+// A video encoder writing BGR frames into a container file through FFmpeg (libavcodec, libavformat,
+// libswscale for BGR -> YUV). Source: FFmpeg's encode/mux API documentation (doc/examples/mux.c).
+#include "sim/render/ffmpeg_encoder.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/log.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <stdexcept>
+
+namespace dsloc {
+namespace {
+
+std::string AvError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+void Check(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error(what + ": " + AvError(code));
+}
+
+}  // namespace
+
+struct FfmpegEncoder::Impl {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* scale = nullptr;
+  bool file_open = false;
+  bool header_written = false;
+  bool finished = false;
+  std::int64_t next_pts = 0;
+  int width = 0, height = 0;
+
+  ~Impl() {
+    sws_freeContext(scale);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (file_open) avio_closep(&format->pb);
+    avformat_free_context(format);
+  }
+
+  // Sends `f` (nullptr: flush) and writes every packet the encoder returns.
+  void Encode(const AVFrame* f) {
+    Check(avcodec_send_frame(codec, f), "encoding a frame");
+    for (;;) {
+      const int got = avcodec_receive_packet(codec, packet);
+      if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
+      Check(got, "encoding a frame");
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      Check(av_interleaved_write_frame(format, packet), "writing a packet");
+    }
+  }
+};
+
+FfmpegEncoder::FfmpegEncoder(const EncoderSpec& spec) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  // FFmpeg's log is process-wide; only its errors reach stderr (x264 prints statistics at info).
+  av_log_set_level(AV_LOG_ERROR);
+  m.width = spec.width;
+  m.height = spec.height;
+  Check(avformat_alloc_output_context2(&m.format, nullptr, nullptr, spec.path.c_str()),
+        "no container for " + spec.path);
+  const AVCodec* encoder = avcodec_find_encoder_by_name(spec.encoder.c_str());
+  if (encoder == nullptr) throw std::runtime_error("FFmpeg has no " + spec.encoder + " encoder");
+  m.stream = avformat_new_stream(m.format, nullptr);
+  m.codec = avcodec_alloc_context3(encoder);
+  m.frame = av_frame_alloc();
+  m.packet = av_packet_alloc();
+  if (m.stream == nullptr || m.codec == nullptr || m.frame == nullptr || m.packet == nullptr) {
+    throw std::runtime_error("out of memory opening the " + spec.encoder + " encoder");
+  }
+  const AVRational rate = av_d2q(spec.fps, 100000);
+  m.codec->width = spec.width;
+  m.codec->height = spec.height;
+  m.codec->time_base = av_inv_q(rate);
+  m.codec->framerate = rate;
+  m.codec->pix_fmt = spec.encoder == "mjpeg" ? AV_PIX_FMT_YUVJ420P : AV_PIX_FMT_YUV420P;
+  m.codec->thread_count = spec.threads;
+  if (spec.encoder == "mpeg4" || spec.encoder == "mjpeg") {
+    m.codec->bit_rate = 0;  // fixed quality below, not a bit rate
+    m.codec->flags |= AV_CODEC_FLAG_QSCALE;
+    m.codec->global_quality = FF_QP2LAMBDA * 4;
+  }
+  if (m.format->oformat->flags & AVFMT_GLOBALHEADER) {
+    m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  }
+  AVDictionary* options = nullptr;
+  if (!spec.preset.empty()) av_dict_set(&options, "preset", spec.preset.c_str(), 0);
+  const int opened = avcodec_open2(m.codec, encoder, &options);
+  av_dict_free(&options);
+  Check(opened, "cannot open the " + spec.encoder + " encoder");
+  m.stream->time_base = m.codec->time_base;
+  m.stream->avg_frame_rate = rate;
+  Check(avcodec_parameters_from_context(m.stream->codecpar, m.codec), "encoder parameters");
+  m.frame->format = m.codec->pix_fmt;
+  m.frame->width = spec.width;
+  m.frame->height = spec.height;
+  Check(av_frame_get_buffer(m.frame, 0), "frame buffer");
+  m.scale = sws_getContext(spec.width, spec.height, AV_PIX_FMT_BGR24, spec.width, spec.height,
+                           m.codec->pix_fmt, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (m.scale == nullptr) throw std::runtime_error("no BGR -> YUV conversion for this size");
+  Check(avio_open(&m.format->pb, spec.path.c_str(), AVIO_FLAG_WRITE), "cannot create " + spec.path);
+  m.file_open = true;
+  Check(avformat_write_header(m.format, nullptr), "writing the header of " + spec.path);
+  m.header_written = true;
+}
+
+FfmpegEncoder::~FfmpegEncoder() = default;
+
+void FfmpegEncoder::Write(const cv::Mat& bgr) {
+  Impl& m = *impl_;
+  if (m.finished) throw std::logic_error("FfmpegEncoder::Write after Finish");
+  if (bgr.type() != CV_8UC3 || bgr.cols != m.width || bgr.rows != m.height) {
+    throw std::invalid_argument("a video frame must be 8-bit BGR of " + std::to_string(m.width) +
+                                "x" + std::to_string(m.height));
+  }
+  Check(av_frame_make_writable(m.frame), "frame buffer");
+  const std::uint8_t* src[1] = {bgr.data};
+  const int stride[1] = {static_cast<int>(bgr.step[0])};
+  sws_scale(m.scale, src, stride, 0, m.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.next_pts++;
+  m.Encode(m.frame);
+}
+
+void FfmpegEncoder::Finish() {
+  Impl& m = *impl_;
+  if (m.finished) return;
+  m.finished = true;
+  m.Encode(nullptr);
+  Check(av_write_trailer(m.format), "writing the trailer");
+  m.file_open = false;
+  Check(avio_closep(&m.format->pb), "closing the file");
+}
+
+}  // namespace dsloc
