@@ -5,41 +5,36 @@
 #include <algorithm>
 
 #include "core/common/laser_scan.h"
+#include "core/raycast/internal/march.h"
 
 namespace dsloc {
 
 MarchingRayCaster::MarchingRayCaster(const OccupancyGrid& grid)
     : resolution_(grid.resolution()), frame_(grid), field_(grid) {}
 
-MarchingRayCaster::Ray MarchingRayCaster::ToFloat(Vec2 o, Vec2 d, const RaySpan& span) {
+raycast_internal::MarchRay MarchingRayCaster::ToFloat(Vec2 o, Vec2 d, const RaySpan& span) {
   return {static_cast<float>(o.x), static_cast<float>(o.y),     static_cast<float>(d.x),
           static_cast<float>(d.y), static_cast<float>(span.t0), static_cast<float>(span.t1)};
 }
 
-std::optional<MarchingRayCaster::Ray> MarchingRayCaster::Clip(Vec2 o, Vec2 d,
+std::optional<raycast_internal::MarchRay> MarchingRayCaster::Clip(Vec2 o, Vec2 d,
                                                               double max_cells) const {
   const auto span = ClipRayToBox(o, d, max_cells, field_.width(), field_.height());
   if (!span) return std::nullopt;
   return ToFloat(o, d, *span);
 }
 
-inline std::optional<double> MarchingRayCaster::Step(Ray& ray) const {
-  if (!(ray.t <= ray.t_end)) return kNoReturn;
-  const int x = static_cast<int>(ray.ox + ray.t * ray.dx);
-  const int y = static_cast<int>(ray.oy + ray.t * ray.dy);
-  if (x < 0 || y < 0 || x >= field_.width() || y >= field_.height()) return kNoReturn;
-  const float d = field_.AtCells(x, y);
-  if (d <= 0.0f) return static_cast<double>(ray.t) * resolution_;
-  ray.t += std::max(d, 1.0f);
-  return std::nullopt;
+raycast_internal::MarchField MarchingRayCaster::Field() const {
+  return {field_.cells().data(), field_.width(), field_.height(), resolution_};
 }
 
 double MarchingRayCaster::Range(Vec2 origin, double angle, double max_range) const {
   const double a = frame_.ToLocalAngle(angle);
   auto ray = Clip(frame_.ToCells(origin), {std::cos(a), std::sin(a)}, max_range * frame_.inv_res());
   if (!ray) return kNoReturn;
+  const raycast_internal::MarchField field = Field();
   for (;;) {
-    if (const auto range = Step(*ray)) return *range;
+    if (const auto range = raycast_internal::MarchStep(field, *ray)) return *range;
   }
 }
 
@@ -82,7 +77,7 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
            rounds_alike(span.t1, kSpanGuard * span.t1);
   };
   // Every ray of the batch that meets the grid, with its entry in `out`.
-  std::vector<Ray> rays;
+  std::vector<raycast_internal::MarchRay> rays;
   std::vector<std::size_t> slots;
   rays.reserve(total);
   slots.reserve(total);
@@ -95,7 +90,7 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
     for (std::size_t j = 0; j < beams; ++j) {
       const Vec2 d{rot.x * unit[j].x - rot.y * unit[j].y, rot.y * unit[j].x + rot.x * unit[j].y};
       RaySpan span;
-      std::optional<Ray> r;
+      std::optional<raycast_internal::MarchRay> r;
       if (rotate && std::abs(d.x) >= kMinComponent && std::abs(d.y) >= kMinComponent &&
           rounds_alike(d.x, kDirectionGuard) && rounds_alike(d.y, kDirectionGuard) &&
           rotated_span(o, d, span)) {
@@ -111,35 +106,8 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
       }
     }
   }
-  // Lanes of independent rays stepped in turn: each step of one ray waits for its load, the
-  // others' steps fill that time. A lane whose ray ends takes the next ray of the batch.
-  std::size_t next = 0;
-  auto take = [&](Ray& ray, std::size_t& slot) {
-    if (next == rays.size()) return false;
-    ray = rays[next];
-    slot = slots[next];
-    ++next;
-    return true;
-  };
-  constexpr int kLanes = 16;
-  Ray lane[kLanes];
-  std::size_t slot[kLanes];
-  int live = 0;
-  while (live < kLanes && take(lane[live], slot[live])) ++live;
-  while (live > 0) {
-    for (int k = 0; k < live;) {
-      if (const auto range = Step(lane[k])) {
-        out[slot[k]] = *range;
-        if (!take(lane[k], slot[k])) {
-          --live;
-          lane[k] = lane[live];
-          slot[k] = slot[live];
-          continue;  // the moved lane has not stepped in this round yet
-        }
-      }
-      ++k;
-    }
-  }
+  // Marched in lanes (AVX2 where the CPU has it): the same ranges as Range() bit for bit.
+  raycast_internal::March(Field(), rays.data(), slots.data(), rays.size(), out.data());
   return out;
 }
 

@@ -8,6 +8,10 @@
 #include "core/raycast/ray_caster.h"
 
 namespace dsloc {
+namespace raycast_internal {
+struct MarchRay;
+struct MarchField;
+}  // namespace raycast_internal
 
 // Steps along the ray by the distance-field value of the current cell (at least one cell) until it
 // lands in an occupied cell, as range_libc's RM does. Error: the step is the distance between cell
@@ -16,8 +20,9 @@ namespace dsloc {
 // tools/bench/core_ray_cast_bench.cc (p99 about one cell).
 // The ray is clipped to the grid with the double direction and marched with its float rounding.
 // ScanBatch rotates per-beam unit vectors by one cos/sin per pose (angle sum) instead of one per
-// beam and marches several rays in turn so that their dependent steps overlap; its ranges equal
-// Range() bit for bit (a beam whose rounding is in doubt takes Range()'s cos/sin).
+// beam and marches many rays at once (eight per AVX2 register where the CPU has it, else in
+// scalar lanes) so that their dependent steps overlap; its ranges equal Range() bit for bit (a
+// beam whose rounding is in doubt takes Range()'s cos/sin).
 class MarchingRayCaster final : public RayCaster {
  public:
   explicit MarchingRayCaster(const OccupancyGrid& grid);
@@ -28,17 +33,11 @@ class MarchingRayCaster final : public RayCaster {
   std::size_t MemoryBytes() const override { return field_.cells().size() * sizeof(float); }
 
  private:
-  // One ray clipped to the grid, in float cell units: t runs from its start to t_end.
-  struct Ray {
-    float ox, oy, dx, dy, t, t_end;
-  };
   // The ray from o_cells along the unit vector d, clipped in double precision, then rounded to
   // float for the march; nullopt when it misses the grid within max_cells.
-  std::optional<Ray> Clip(Vec2 o_cells, Vec2 d, double max_cells) const;
-  static Ray ToFloat(Vec2 o_cells, Vec2 d, const RaySpan& span);
-  // One march step: the range (m) when the ray enters an occupied cell, kNoReturn when it leaves
-  // the grid or its span, nullopt while it goes on.
-  std::optional<double> Step(Ray& ray) const;
+  std::optional<raycast_internal::MarchRay> Clip(Vec2 o_cells, Vec2 d, double max_cells) const;
+  static raycast_internal::MarchRay ToFloat(Vec2 o_cells, Vec2 d, const RaySpan& span);
+  raycast_internal::MarchField Field() const;
 
   double resolution_;
   GridFrame frame_;

@@ -15,6 +15,7 @@ dsloc_add_test(dsloc_core_tests SANITIZE
     matching/global_scan_matcher_test.cc
     raycast/grid_walk_test.cc
     raycast/ray_cast_exact_test.cc
+    raycast/march_test.cc
     raycast/ray_cast_marching_test.cc
     raycast/ray_cast_range_image_test.cc
     raycast/ray_cast_strip_table_test.cc
