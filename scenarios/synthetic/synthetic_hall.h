@@ -67,6 +67,18 @@ inline OccupancyGrid SyntheticHall(double res = 0.05, std::uint64_t seed = 7) {
   return g;
 }
 
+// A square map of side `side` m at `res` (origin at 0): the benchmark hall repeated in tiles,
+// so that clutter per square metre stays the same at every size.
+inline OccupancyGrid TiledHalls(double side, double res = 0.05) {
+  const OccupancyGrid hall = SyntheticHall(res);
+  const int n = static_cast<int>(std::lround(side / res));
+  OccupancyGrid g(n, n, res, Pose2{0.0, 0.0, 0.0}, Cell::kUnknown);
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) g.Set({x, y}, hall.At({x % hall.width(), y % hall.height()}));
+  }
+  return g;
+}
+
 // n poses uniform over free cells (uniform position inside the cell, uniform heading).
 inline std::vector<Pose2> RandomFreePoses(const OccupancyGrid& g, int n, std::uint64_t seed) {
   std::vector<CellIndex> free;

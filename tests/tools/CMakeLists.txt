@@ -49,6 +49,13 @@ foreach(script IN ITEMS mcap_cli mcap_check)
   set_tests_properties(${script} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
 
+# tools/bench/scaling_plots.sh on the benchmarks of this build (--quick: the pipeline, not speed).
+if(DSLOC_BUILD_BENCHMARKS)
+  add_test(NAME scaling_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/scaling_plots_test.sh
+           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scaling_plots)
+  set_tests_properties(scaling_plots PROPERTIES TIMEOUT 300)
+endif()
+
 # The bad-input regression table (>= 150 rows, counts per class printed by one test).
 dsloc_add_test(dsloc_bad_input_tests
   SOURCES

@@ -1,4 +1,5 @@
-// Benchmark: reference-range ray casting per method on the hall workload.
+// Benchmark: reference-range ray casting per method on the hall workload, and its cost against
+// the map's size (square maps of tiled halls, 10 m to 200 m).
 // Source: 10 m x 35 m hall at 0.05 m, 1000 poses, 181 beams over 180 deg, 25 m (PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
@@ -59,10 +60,41 @@ void BM_Cast(benchmark::State& state, std::string method) {
   }
 }
 
+// Table build and one 1000 x 181 batch on a square map of range(0) m of tiled halls.
+void BM_CastMapSize(benchmark::State& state, std::string method) {
+  const double side = static_cast<double>(state.range(0));
+  const OccupancyGrid map = TiledHalls(side);
+  const std::vector<Pose2> poses = RandomFreePoses(map, 1000, 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto caster = MakeRayCaster(method, map);
+  const double build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const BeamFan fan = PaperFan();
+  double sum = 0.0;
+  for (auto _ : state) {
+    const std::vector<double> r = caster->ScanBatch(poses, fan);
+    sum += r[r.size() / 2];
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * poses.size()) * fan.count);
+  state.counters["side_m"] = side;
+  state.counters["build_ms"] = build_ms;
+  state.counters["table_MB"] = static_cast<double>(caster->MemoryBytes()) / 1e6;
+}
+
 }  // namespace
 }  // namespace dsloc
 
 int main(int argc, char** argv) {
+  for (const char* m : {"marching", "exact"}) {
+    for (const int side : {10, 25, 50, 100, 200}) {
+      benchmark::RegisterBenchmark((std::string("BM_CastMapSize/") + m).c_str(),
+                                   dsloc::BM_CastMapSize, m)
+          ->Arg(side)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.3);
+    }
+  }
   for (const char* m : {"exact", "marching", "strip_table", "range_image"}) {
     benchmark::RegisterBenchmark((std::string("BM_Build/") + m).c_str(), dsloc::BM_Build, m)
         ->Unit(benchmark::kMillisecond)

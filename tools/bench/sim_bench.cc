@@ -1,5 +1,5 @@
-// Benchmark: one simulated second of the exhibition hall with 50 walking pedestrians and Jinny's
-// 181-beam LRF at 10 Hz (figures in PERFORMANCE.md; Stage reports ~1000x).
+// Benchmark: one simulated second of the exhibition hall with 0-500 walking pedestrians and
+// Jinny's 181-beam LRF at 10 Hz (figures and the scaling plot in PERFORMANCE.md).
 // Source: dsloc benchmarks (Google Benchmark).
 #include <benchmark/benchmark.h>
 
@@ -18,10 +18,11 @@ SimConfig HallWith(int pedestrians) {
   c.robot = LoadRobot(DSLOC_SOURCE_DIR "/robots/jinny.yaml");
   c.start = {4.0, 6.5, 1.5707963};
   c.seed = 1;
-  // Walkers on loops along both long sides and across the middle of the hall.
+  // Walkers on loops along both long sides and across the middle of the hall; each further
+  // hundred starts 0.16 m to the side of the one before.
   for (int i = 0; i < pedestrians; ++i) {
     WalkerSpec w;
-    const double lane = 1.2 + 7.6 * ((i * 37) % 100) / 100.0;
+    const double lane = 1.2 + 7.6 * ((i * 37) % 100) / 100.0 + 0.16 * (i / 100);
     const double y0 = 1.5 + 32.0 * ((i * 53) % 100) / 100.0;
     w.start = {lane, y0};
     w.route = {{lane, 33.5}, {10.0 - lane, 33.5}, {10.0 - lane, 1.5}, {lane, 1.5}};
@@ -36,7 +37,8 @@ void BM_HallOneSimSecond(benchmark::State& state) {
   for (int i = 0; i < 200; ++i) sim->Step();  // everyone spawned and walking
   std::int64_t scans = 0;
   for (auto _ : state) {
-    for (int i = 0; i < sim->physics_hz(); ++i) scans += static_cast<std::int64_t>(sim->Step().size());
+    for (int i = 0; i < sim->physics_hz(); ++i)
+      scans += static_cast<std::int64_t>(sim->Step().size());
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -44,7 +46,15 @@ void BM_HallOneSimSecond(benchmark::State& state) {
   state.counters["scans_per_sim_s"] =
       static_cast<double>(scans) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_HallOneSimSecond)->Arg(0)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HallOneSimSecond)
+    ->Arg(0)
+    ->Arg(10)
+    ->Arg(25)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(500)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dsloc
