@@ -29,6 +29,18 @@ const FeatureMap& Features() {
   return f;
 }
 
+// Times f.Update(obs) with the set restored to `start` (untimed) before each iteration.
+void TimeUpdates(benchmark::State& state, ParticleFilter& f, const SampleSet& start,
+                 const Observation& obs, const Similarity& sim, Rng& rng) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.SetSamples(start);
+    state.ResumeTiming();
+    const UpdateResult r = f.Update(obs, sim, rng);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
 // One ParticleFilter::Update as the localizer runs it (similarity over all samples, eq. (1) with
 // the prior weights, best sample, ESS test); the set is restored each iteration so every
 // iteration weighs the same 1000 samples without resampling.
@@ -43,13 +55,7 @@ void BM_Update(benchmark::State& state, std::string similarity, std::string cast
   ParticleFilter f(FilterParamsOf(params));
   const SampleSet start = InitUniformFree(Hall(), 1000, rng);
   const Observation obs = MakeObservation(SimulateScan(Hall(), {5.0, 12.5, 0.3}, 0.01, noise));
-  for (auto _ : state) {
-    state.PauseTiming();
-    f.SetSamples(start);
-    state.ResumeTiming();
-    const UpdateResult r = f.Update(obs, *sim, rng);
-    benchmark::DoNotOptimize(r);
-  }
+  TimeUpdates(state, f, start, obs, *sim, rng);
   state.SetItemsProcessed(state.iterations() * 1000 * 181);
 }
 
@@ -79,13 +85,7 @@ void BM_UpdateScaling(benchmark::State& state) {
   ParticleFilter f(FilterParamsOf(params));
   const SampleSet start = InitUniformFree(Hall(), samples, rng);
   const Observation obs = MakeObservation(ScanOfBeams({5.0, 12.5, 0.3}, beams, noise));
-  for (auto _ : state) {
-    state.PauseTiming();
-    f.SetSamples(start);
-    state.ResumeTiming();
-    const UpdateResult r = f.Update(obs, *sim, rng);
-    benchmark::DoNotOptimize(r);
-  }
+  TimeUpdates(state, f, start, obs, *sim, rng);
   state.SetItemsProcessed(state.iterations() * samples * beams);
   state.counters["samples"] = samples;
   state.counters["beams"] = beams;
