@@ -29,7 +29,7 @@ add_custom_target(dsloc_commit_header
 add_dependencies(dsloc dsloc_commit_header)
 target_compile_definitions(dsloc PRIVATE DSLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dsloc PRIVATE dsloc_scenarios dsloc_scenario_mcap dsloc_scenario_render dsloc_run_artifacts dsloc_sweep
-                      CLI11::CLI11 opencv_core opencv_imgcodecs dsloc_warnings)
+                      CLI11::CLI11 opencv_core dsloc_warnings)
 
 if(DSLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

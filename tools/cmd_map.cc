@@ -5,12 +5,12 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/common/trajectory_error.h"
 #include "core/io/input_error.h"
 #include "core/io/map_server.h"
 #include "core/io/output_batch.h"
+#include "core/io/png_image.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_compare.h"
 #include "scenarios/map_build.h"
@@ -118,9 +118,9 @@ int RunCompare(const CompareOptions& o) {
   const OccupancyGrid built = LoadMapServerMap(o.built);
   const OccupancyGrid ref = LoadMapServerMap(o.reference);
   const MapAgreement a = CompareOccupied(built, ref, o.tolerance);
-  std::vector<uchar> png;
-  cv::imencode(".png", DifferenceImage(built, ref, o.tolerance), png);
-  WriteFileAtomically(diff, std::string(png.begin(), png.end()));
+  const cv::Mat image = DifferenceImage(built, ref, o.tolerance);
+  WriteFileAtomically(
+      diff, EncodePng(image.cols, image.rows, PngPixels::kBgr, image.data, image.step[0]));
   if (o.json) {
     Json j;
     j["built_occupied"] = a.built_occupied;

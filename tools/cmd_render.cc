@@ -10,12 +10,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <regex>
 #include <vector>
 
+#include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
+#include "core/io/png_image.h"
 #include "scenarios/render/renderable_scenario.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
@@ -106,9 +107,8 @@ int Snapshot(const RenderOptions& o, const RenderableScenario& scenario, int w, 
     frame = renderer.Render(c);
   });
   if (frame.empty()) throw InputError("--snapshot: no frame at " + std::to_string(t) + " s");
-  std::vector<unsigned char> png;
-  cv::imencode(".png", frame, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  WriteFileAtomically(o.output, std::string(png.begin(), png.end()));
+  WriteFileAtomically(
+      o.output, EncodePng(frame.cols, frame.rows, PngPixels::kBgr, frame.data, frame.step[0]));
   std::cout << "snapshot      " << o.output << " at t = " << shown << " s (" << w << "x" << h
             << ")\n";
   return kExitOk;
@@ -156,7 +156,8 @@ int RunRenderCommand(const RenderOptions& o) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(i));
       const std::string path = (std::filesystem::path(frames_dir) / name).string();
-      if (!cv::imwrite(path, bgr)) throw InputError("cannot write " + path);
+      WriteFileAtomically(path,
+                          EncodePng(bgr.cols, bgr.rows, PngPixels::kBgr, bgr.data, bgr.step[0]));
     }
     progress.Update(i + 1);
   });

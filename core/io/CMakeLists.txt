@@ -15,7 +15,8 @@ dsloc_library(dsloc_core_io
     petri_net_pnml.cc
     petri_net_yaml.cc
     pgm_image.cc
+    png_image.cc
     yaml_map.cc
   PUBLIC dsloc_features dsloc_petri yaml-cpp
-  PRIVATE opencv_imgcodecs ZLIB::ZLIB pugixml::pugixml)
+  PRIVATE PNG::PNG ZLIB::ZLIB pugixml::pugixml)
 add_subdirectory(mcap)

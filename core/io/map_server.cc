@@ -5,12 +5,12 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
 #include "core/io/output_batch.h"
 #include "core/io/pgm_image.h"
+#include "core/io/png_image.h"
 #include "core/io/yaml_map.h"
 
 namespace dsloc {
@@ -21,26 +21,13 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Non-PGM images go through OpenCV; colour channels are averaged like map_server does.
-GrayImage ReadOtherImage(const std::string& path) {
-  const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw InputError(path + ": cannot open or decode image");
-  const std::string too_big = GridSizeProblem(m.cols, m.rows);
-  if (!too_big.empty()) throw InputError(path + ": " + too_big);
-  if (m.depth() != CV_8U) throw InputError(path + ": expected an 8-bit image");
-  GrayImage img{m.cols, m.rows, {}};
-  img.pixels.resize(static_cast<std::size_t>(m.cols) * static_cast<std::size_t>(m.rows));
-  const int colour = std::min(m.channels(), 3);  // alpha, if any, is ignored
-  for (int r = 0; r < m.rows; ++r) {
-    const std::uint8_t* row = m.ptr<std::uint8_t>(r);
-    for (int c = 0; c < m.cols; ++c) {
-      int sum = 0;
-      for (int k = 0; k < colour; ++k) sum += row[c * m.channels() + k];
-      img.pixels[static_cast<std::size_t>(r) * static_cast<std::size_t>(m.cols) +
-                 static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(sum / colour);
-    }
-  }
-  return img;
+// PGM (by extension, as map_server) or PNG (by signature); any other format is refused.
+GrayImage ReadMapImage(const std::string& path) {
+  if (EndsWith(path, ".pgm")) return ReadPgm(path);
+  if (LooksLikePng(path)) return ReadPngAsGray(path);
+  throw InputError(path +
+                   ": cannot open or decode image (dsloc reads PGM and PNG map images; convert "
+                   "others, e.g. with `convert map.jpg map.pgm`)");
 }
 
 bool ReadNegate(YamlMap& m) {
@@ -82,8 +69,7 @@ OccupancyGrid LoadMapServerMap(const std::string& yaml_path) {
   m.Finish();
 
   const std::string image_path = ResolveBeside(yaml_path, image);
-  const GrayImage img =
-      EndsWith(image_path, ".pgm") ? ReadPgm(image_path) : ReadOtherImage(image_path);
+  const GrayImage img = ReadMapImage(image_path);
 
   OccupancyGrid grid(img.width, img.height, resolution, Pose2{origin[0], origin[1], origin[2]});
   for (int row = 0; row < img.height; ++row) {

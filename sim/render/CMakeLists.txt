@@ -20,5 +20,5 @@ target_sources(dsloc_render PRIVATE
   world_geometry.cc
 )
 target_link_libraries(dsloc_render
-  PUBLIC dsloc_sim dsloc_core_io opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
+  PUBLIC dsloc_sim dsloc_core_io opencv_core opencv_imgproc Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV dsloc_warnings)

@@ -7,11 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
+#include "core/io/atomic_file.h"
+#include "core/io/png_image.h"
 #include "scenarios/render/render_closed_loop.h"
 #include "sim/render/frame_pipeline.h"
 #include "sim/render/frame_renderer.h"
@@ -155,7 +156,9 @@ int main(int argc, char** argv) {
   // DSLOC_RENDER_BENCH_PNG=file.png writes one of the measured frames, to see what is drawn.
   if (const char* png = std::getenv("DSLOC_RENDER_BENCH_PNG")) {
     dsloc::FrameRenderer r(dsloc::kW, dsloc::kH);
-    cv::imwrite(png, r.Render(dsloc::Contents()[45]));
+    const cv::Mat f = r.Render(dsloc::Contents()[45]);
+    dsloc::WriteFileAtomically(
+        png, dsloc::EncodePng(f.cols, f.rows, dsloc::PngPixels::kBgr, f.data, f.step[0]));
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -4,10 +4,11 @@ dsloc_add_test(dsloc_core_io_tests SANITIZE
     feature_map_io_test.cc
     map_server_test.cc
     petri_net_dot_test.cc
+    png_image_test.cc
     petri_net_pnml_test.cc
     petri_net_yaml_test.cc
     yaml_map_test.cc
-  LIBS dsloc_core_io pugixml::pugixml)
+  LIBS dsloc_core_io pugixml::pugixml PNG::PNG)
 dsloc_add_test(dsloc_carmen_log_tests SANITIZE
   SOURCES carmen_log_test.cc carmen_report_test.cc
   LIBS dsloc_core_io ZLIB::ZLIB)

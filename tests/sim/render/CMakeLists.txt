@@ -8,6 +8,6 @@ dsloc_add_test(dsloc_render_tests
     mp4_faststart_test.cc
     net_panel_test.cc
     video_pipeline_test.cc
-  LIBS dsloc_render opencv_videoio)
+  LIBS dsloc_render opencv_videoio opencv_imgcodecs)
 target_compile_definitions(dsloc_render_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_render_tests dsloc)
