@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -26,6 +28,20 @@ int CountFrames(const std::string& path) {
   cv::Mat f;
   while (in.isOpened() && in.read(f)) ++n;
   return n;
+}
+
+// The renderer opens OSMesa and FFmpeg only when it renders (sim/render/shared_library.h): the
+// program itself needs neither, nor OpenCV's image codecs, so it starts without loading them.
+TEST(CliRender, TheProgramDoesNotLinkTheRenderingLibraries) {
+  const std::string list = Temp("dsloc_needed.txt");
+  ASSERT_EQ(std::system(("readelf -d " + std::string(DSLOC_CLI) + " > " + list).c_str()), 0);
+  std::ifstream in(list);
+  const std::string needed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(needed, HasSubstr("(NEEDED)"));
+  for (const char* lib : {"libOSMesa", "libavcodec", "libavformat", "libswscale",
+                          "libopencv_imgcodecs", "libopencv_videoio"}) {
+    EXPECT_THAT(needed, ::testing::Not(HasSubstr(lib))) << lib;
+  }
 }
 
 TEST(CliRender, WritesAnMp4WithOneFramePerFramePeriodOfSimulatedTime) {
