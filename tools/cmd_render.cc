@@ -212,7 +212,8 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
       exit_code = RunRenderCommand(*opts);
     } catch (const InputError&) {
       throw;
-    } catch (const std::exception& e) {  // OSMesa or OpenCV failures
+    } catch (const std::exception&
+                 e) {  // OSMesa, FFmpeg or OpenCV failures, a library that cannot be loaded
       throw InputError(std::string("render: ") + e.what());
     }
   });

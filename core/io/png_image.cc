@@ -36,10 +36,8 @@ std::string EncodePng(int width, int height, PngPixels pixels, const std::uint8_
   p.image.height = static_cast<png_uint_32>(height);
   p.image.format = pixels == PngPixels::kGray ? PNG_FORMAT_GRAY : PNG_FORMAT_BGR;
   const auto stride = static_cast<png_int_32>(row_stride);
-  png_alloc_size_t size = 0;
-  if (!png_image_write_to_memory(&p.image, nullptr, &size, 0, data, stride, nullptr)) {
-    throw std::runtime_error(std::string("PNG encoding failed: ") + p.image.message);
-  }
+  // Room for the worst case (stored, not compressed), so that the image is compressed once.
+  png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(p.image);
   std::string out(size, '\0');
   if (!png_image_write_to_memory(&p.image, out.data(), &size, 0, data, stride, nullptr)) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + p.image.message);

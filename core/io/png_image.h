@@ -22,8 +22,10 @@ std::string EncodePng(int width, int height, PngPixels pixels, const std::uint8_
 bool LooksLikePng(const std::string& path);
 
 // An 8-bit PNG (grey, grey + alpha, palette, RGB or RGBA) as grey levels: the mean of the colour
-// channels of each pixel, alpha ignored. Throws InputError naming the file for an unreadable or
-// malformed file, a 16-bit image or a size beyond the grid cap (core/map/occupancy_grid.h).
+// channels of each pixel, alpha ignored. libpng's simplified reader converts a file whose gAMA
+// chunk is not sRGB's to sRGB (map files rarely carry one; OpenCV used to read the raw values).
+// Throws InputError naming the file for an unreadable or malformed file, a 16-bit image or a size
+// beyond the grid cap (core/map/occupancy_grid.h).
 GrayImage ReadPngAsGray(const std::string& path);
 
 }  // namespace dsloc

@@ -68,10 +68,12 @@ std::string Soname(const char* name, int major) {
 }
 
 const AvApi& Av() {
-  static const SharedLibrary format(Soname("avformat", LIBAVFORMAT_VERSION_MAJOR),
-                                    "libavformat59 (Debian 12)");
-  static const SharedLibrary scale(Soname("swscale", LIBSWSCALE_VERSION_MAJOR),
-                                   "libswscale6 (Debian 12)");
+  static const SharedLibrary format(
+      Soname("avformat", LIBAVFORMAT_VERSION_MAJOR),
+      "libavformat" + std::to_string(LIBAVFORMAT_VERSION_MAJOR) + " (Debian package)");
+  static const SharedLibrary scale(
+      Soname("swscale", LIBSWSCALE_VERSION_MAJOR),
+      "libswscale" + std::to_string(LIBSWSCALE_VERSION_MAJOR) + " (Debian package)");
   static const AvApi api = [] {
     AvApi a;
 #define DSLOC_LOAD(f)                                                                    \
@@ -105,12 +107,13 @@ struct FfmpegEncoder::Impl {
   AVPacket* packet = nullptr;
   SwsContext* scale = nullptr;
   bool file_open = false;
-  bool header_written = false;
   bool finished = false;
   std::int64_t next_pts = 0;
   int width = 0, height = 0;
 
   ~Impl() {
+    // Nothing was allocated when loading FFmpeg failed (Av() would throw again here).
+    if (format == nullptr && codec == nullptr && frame == nullptr && packet == nullptr) return;
     Av().sws_freeContext(scale);
     Av().av_packet_free(&packet);
     Av().av_frame_free(&frame);
@@ -150,7 +153,7 @@ FfmpegEncoder::FfmpegEncoder(const EncoderSpec& spec) : impl_(std::make_unique<I
   if (m.stream == nullptr || m.codec == nullptr || m.frame == nullptr || m.packet == nullptr) {
     throw std::runtime_error("out of memory opening the " + spec.encoder + " encoder");
   }
-  const AVRational rate = Av().av_d2q(spec.fps, 100000);
+  const AVRational rate = Av().av_d2q(spec.fps, 65535);
   m.codec->width = spec.width;
   m.codec->height = spec.height;
   m.codec->time_base = av_inv_q(rate);
@@ -184,7 +187,6 @@ FfmpegEncoder::FfmpegEncoder(const EncoderSpec& spec) : impl_(std::make_unique<I
         "cannot create " + spec.path);
   m.file_open = true;
   Check(Av().avformat_write_header(m.format, nullptr), "writing the header of " + spec.path);
-  m.header_written = true;
 }
 
 FfmpegEncoder::~FfmpegEncoder() = default;
@@ -207,11 +209,11 @@ void FfmpegEncoder::Write(const cv::Mat& bgr) {
 void FfmpegEncoder::Finish() {
   Impl& m = *impl_;
   if (m.finished) return;
-  m.finished = true;
   m.Encode(nullptr);
   Check(Av().av_write_trailer(m.format), "writing the trailer");
   m.file_open = false;
   Check(Av().avio_closep(&m.format->pb), "closing the file");
+  m.finished = true;  // only once everything is written: a failed Finish fails again
 }
 
 }  // namespace dsloc

@@ -114,6 +114,10 @@ VideoFile::VideoFile(const VideoSpec& spec) : impl_(std::make_unique<Impl>()), s
   } catch (const std::runtime_error& e) {
     impl_->encoder.reset();
     std::filesystem::remove(temp_, ec);
+    const std::string why = e.what();
+    if (why.rfind("cannot load ", 0) == 0) {  // FFmpeg itself is missing: what to install
+      throw InputError("cannot write " + spec.path + ": " + why);
+    }
     if (spec.codec == "avc1") {
       throw InputError("cannot write " + spec.path + ": " + e.what() +
                        "; H.264 (avc1) needs an FFmpeg with libx264 (Debian 12: libavcodec59), "
@@ -134,11 +138,13 @@ VideoFile::~VideoFile() {
 }
 
 void VideoFile::Write(const cv::Mat& bgr) {
+  if (!impl_->encoder) throw std::logic_error("VideoFile::Write after Commit");
   impl_->encoder->Write(bgr);
   ++frames_;
 }
 
 void VideoFile::Commit() {
+  if (!impl_->encoder) throw std::logic_error("VideoFile::Commit twice or after a failed Commit");
   std::error_code ec;
   try {
     impl_->encoder->Finish();
@@ -148,7 +154,7 @@ void VideoFile::Commit() {
     throw InputError("cannot write " + spec_.path + ": " + e.what());
   }
   impl_->encoder.reset();
-  // OpenCV's FFmpeg writer puts the metadata last; browsers start sooner with it first.
+  // FFmpeg's MP4 muxer puts the metadata last by default; browsers start sooner with it first.
   const std::string ext = std::filesystem::path(spec_.path).extension().string();
   if (ext == ".mp4" || ext == ".m4v" || ext == ".mov") {
     try {

@@ -64,6 +64,7 @@ dsloc_add_test(dsloc_bad_input_tests
     bad_input_carmen_cases.cc
     bad_input_file_cases.cc
     bad_input_output_cases.cc
+    bad_input_render_cases.cc
     bad_input_scenario_cases.cc
     bad_input_table_test.cc)
 target_compile_definitions(dsloc_bad_input_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")

@@ -39,6 +39,7 @@ std::string WorldWith(const std::string& keys);
 
 // The table, in parts by class.
 std::vector<Case> OutputCases();
+std::vector<Case> RenderCases();
 std::vector<Case> CapCases();
 std::vector<Case> ScenarioCases();
 std::vector<Case> FileCases();

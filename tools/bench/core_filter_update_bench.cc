@@ -100,14 +100,12 @@ int main(int argc, char** argv) {
   for (const int n : {100, 300, 1000, 3000, 10000, 30000, 100000}) {
     benchmark::RegisterBenchmark("BM_UpdateScaling", dsloc::BM_UpdateScaling)
         ->Args({n, 61})
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.2);
+        ->Unit(benchmark::kMillisecond);
   }
   for (const int b : {16, 31, 61, 121, 181, 361, 721}) {
     benchmark::RegisterBenchmark("BM_UpdateScaling", dsloc::BM_UpdateScaling)
         ->Args({1000, b})
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.2);
+        ->Unit(benchmark::kMillisecond);
   }
   const std::pair<const char*, const char*> runs[] = {{"risf", "range_image"},
                                                       {"risf", "strip_table"},

@@ -91,8 +91,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark((std::string("BM_CastMapSize/") + m).c_str(),
                                    dsloc::BM_CastMapSize, m)
           ->Arg(side)
-          ->Unit(benchmark::kMillisecond)
-          ->MinTime(0.3);
+          ->Unit(benchmark::kMillisecond);
     }
   }
   for (const char* m : {"exact", "marching", "strip_table", "range_image"}) {

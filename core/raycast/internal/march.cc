@@ -39,14 +39,14 @@ void MarchScalar(const MarchField& f, const MarchRay* rays, const std::size_t* s
 }
 
 bool MarchAvx2Usable(const MarchField& f) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
   const bool fits = static_cast<std::int64_t>(f.width) * f.height < (std::int64_t{1} << 31);
-  return fits && __builtin_cpu_supports("avx2");
+  return fits && avx2;
 }
 
 void March(const MarchField& f, const MarchRay* rays, const std::size_t* slots, std::size_t n,
            double* out) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2 && MarchAvx2Usable(f)) {
+  if (MarchAvx2Usable(f)) {
     MarchAvx2(f, rays, slots, n, out);
   } else {
     MarchScalar(f, rays, slots, n, out);
