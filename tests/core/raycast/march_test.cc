@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -87,6 +88,18 @@ TEST_F(MarchTest, Avx2LanesEqualOneRayAtATime) {
     EXPECT_EQ(BitMismatches(Batch(MarchAvx2, Field(), rays), OneByOne(Field(), rays)), 0)
         << n << " rays";
   }
+}
+
+// A grid without occupied cells has +inf everywhere: one step takes t to +inf, the next ends the
+// ray without a return, in every kernel.
+TEST(March, AFieldWithoutWallsEndsEveryRayWithoutAReturn) {
+  const std::vector<float> cells(64 * 32, std::numeric_limits<float>::infinity());
+  const MarchField f{cells.data(), 64, 32, 0.05};
+  const std::vector<MarchRay> rays = RandomRays(f, 300, 9);
+  const std::vector<double> want = OneByOne(f, rays);
+  for (double r : want) EXPECT_EQ(r, kNoReturn);
+  EXPECT_EQ(BitMismatches(Batch(MarchScalar, f, rays), want), 0);
+  if (MarchAvx2Usable(f)) EXPECT_EQ(BitMismatches(Batch(MarchAvx2, f, rays), want), 0);
 }
 
 }  // namespace
