@@ -1,4 +1,4 @@
-// ROS map_server map files: a PGM (or other 8-bit image) plus a YAML description, load and save.
+// ROS map_server map files: a PGM or PNG image plus a YAML description, load and save.
 // Source: ROS map_server / nav2_map_server map format (trinary mode, negate, thresholds, origin).
 #pragma once
 
