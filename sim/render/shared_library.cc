@@ -13,8 +13,8 @@ SharedLibrary::SharedLibrary(const std::string& soname, const std::string& packa
   handle_ = ::dlopen(soname.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle_ == nullptr) {
     const char* why = ::dlerror();
-    throw std::runtime_error("cannot load " + soname + " (" + (why ? why : "unknown reason") +
-                             "); install " + package);
+    throw LibraryLoadError("cannot load " + soname + " (" + (why ? why : "unknown reason") +
+                           "); install " + package);
   }
 }
 
@@ -26,7 +26,7 @@ void* SharedLibrary::Symbol(const char* name) const {
   ::dlerror();
   void* f = ::dlsym(handle_, name);
   if (f == nullptr) {
-    throw std::runtime_error(soname_ + " has no function " + name + " (an unexpected version?)");
+    throw LibraryLoadError(soname_ + " has no function " + name + " (an unexpected version?)");
   }
   return f;
 }

@@ -15,6 +15,7 @@
 #include "sim/render/ffmpeg_encoder.h"
 #include "sim/render/frame_renderer.h"
 #include "sim/render/mp4_faststart.h"
+#include "sim/render/shared_library.h"
 
 namespace dsloc {
 namespace {
@@ -111,13 +112,13 @@ VideoFile::VideoFile(const VideoSpec& spec) : impl_(std::make_unique<Impl>()), s
     impl_->encoder = std::make_unique<FfmpegEncoder>(
         EncoderSpec{temp_, encoder, spec.fps, spec.width, spec.height,
                     spec.codec == "avc1" ? spec.preset : std::string(), spec.threads});
+  } catch (const LibraryLoadError& e) {  // FFmpeg itself is missing: what to install
+    impl_->encoder.reset();
+    std::filesystem::remove(temp_, ec);
+    throw InputError("cannot write " + spec.path + ": " + e.what());
   } catch (const std::runtime_error& e) {
     impl_->encoder.reset();
     std::filesystem::remove(temp_, ec);
-    const std::string why = e.what();
-    if (why.rfind("cannot load ", 0) == 0) {  // FFmpeg itself is missing: what to install
-      throw InputError("cannot write " + spec.path + ": " + why);
-    }
     if (spec.codec == "avc1") {
       throw InputError("cannot write " + spec.path + ": " + e.what() +
                        "; H.264 (avc1) needs an FFmpeg with libx264 (Debian 12: libavcodec59), "

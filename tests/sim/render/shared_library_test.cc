@@ -22,7 +22,7 @@ TEST(SharedLibrary, MissingLibrariesAndFunctionsNameWhatIsMissing) {
   try {
     SharedLibrary("libdsloc_no_such_library.so.1", "the-package (Debian 12)");
     FAIL() << "a missing library opened";
-  } catch (const std::runtime_error& e) {
+  } catch (const LibraryLoadError& e) {
     EXPECT_THAT(e.what(), HasSubstr("cannot load libdsloc_no_such_library.so.1"));
     EXPECT_THAT(e.what(), HasSubstr("install the-package (Debian 12)"));
   }
@@ -30,7 +30,7 @@ TEST(SharedLibrary, MissingLibrariesAndFunctionsNameWhatIsMissing) {
   try {
     libm.Symbol("dsloc_no_such_function");
     FAIL() << "a missing function was found";
-  } catch (const std::runtime_error& e) {
+  } catch (const LibraryLoadError& e) {
     EXPECT_THAT(e.what(), HasSubstr("libm.so.6 has no function dsloc_no_such_function"));
   }
 }
