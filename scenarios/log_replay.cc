@@ -2,11 +2,15 @@
 // Source: Lee & Chung (2006) Sec. III; core/LOCALIZER.md.
 #include "scenarios/log_replay.h"
 
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <utility>
 
 #include "core/features/feature_map.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "sim/trace_format.h"
 
 namespace dsloc {
 
@@ -26,6 +30,7 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   std::vector<Pose2> est, ref, est16, ref16;  // after the first P16; while in P16
   std::vector<UpdateRecord> records;          // every scan, for the published-error figures
   records.reserve(src.inputs.size());
+  out.rows.reserve(src.inputs.size());
   for (std::size_t i = 0; i < src.inputs.size(); ++i) {
     const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
     const double t = src.times[i];
@@ -41,6 +46,8 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
       u.position_angle_error = AngleDistance(s.position->theta, src.reference[i].theta);
     }
     records.push_back(std::move(u));
+    out.rows.push_back({t, s.marking, s.source, s.position, s.best, src.reference[i], s.status,
+                        s.respread, s.re_registered});
     const bool in_p16 = s.source == PositionSource::kLocalizer;
     if (in_p16 && !out.first_p16_s) out.first_p16_s = t;
     if (out.first_p16_s) {
@@ -57,6 +64,41 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   out.in_p16 = CompareTrajectories(est16, ref16);
   out.published = MeasurePublishedError(records, PublishedErrorBounds{});
   return out;
+}
+
+namespace {
+
+std::string Number(double v, int digits) { return std::isfinite(v) ? FormatFixed(v, digits) : ""; }
+
+std::string PoseFields(const std::optional<Pose2>& p) {
+  if (!p) return ",,";
+  return FormatFixed(p->x, 4) + "," + FormatFixed(p->y, 4) + "," + FormatFixed(p->theta, 5);
+}
+
+}  // namespace
+
+std::string ReplayCsv(const std::vector<ReplayScanRow>& rows) {
+  std::string csv =
+      "scan,time_s,marking,source,x,y,theta,best_x,best_y,best_theta,ref_x,ref_y,ref_theta,"
+      "published_error_m,published_angle_error_deg,best_error_m,variance_m2,reliability_percent,"
+      "corruption_percent,respread,re_registered\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ReplayScanRow& r = rows[i];
+    std::string marking;
+    for (const std::string& m : r.marking) marking += (marking.empty() ? "" : " ") + m;
+    const double angle =
+        r.position ? AngleDistance(r.position->theta, r.reference.theta) * 180.0 / std::numbers::pi
+                   : std::numeric_limits<double>::quiet_NaN();
+    csv += std::to_string(i) + "," + FormatFixed(r.time, 3) + "," + marking + "," +
+           ToString(r.source) + "," + PoseFields(r.position) + "," + PoseFields(r.best) + "," +
+           PoseFields(r.reference) + "," +
+           (r.position ? FormatFixed(Distance(*r.position, r.reference), 4) : "") + "," +
+           Number(angle, 2) + "," + FormatFixed(Distance(r.best, r.reference), 4) + "," +
+           Number(r.status.variance_m2, 4) + "," + Number(r.status.reliability_percent, 2) + "," +
+           Number(r.status.corruption_percent, 2) + "," + (r.respread ? "1" : "0") + "," +
+           (r.re_registered ? "1" : "0") + "\n";
+  }
+  return csv;
 }
 
 }  // namespace dsloc

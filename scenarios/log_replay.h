@@ -27,6 +27,18 @@ struct ReplayMarkingChange {
   double error_m = 0.0;  // best sample vs reference pose
 };
 
+// One scan of the replay: what the localizer decided and published, against the reference.
+struct ReplayScanRow {
+  double time = 0.0;  // s since the first scan
+  std::vector<std::string> marking;
+  PositionSource source = PositionSource::kUnknown;
+  std::optional<Pose2> position;  // published (none in P17)
+  Pose2 best;                     // the estimate
+  Pose2 reference;
+  StatusReport status;
+  bool respread = false, re_registered = false;
+};
+
 struct ReplayResult {
   std::size_t scans = 0;
   std::optional<double> first_p16_s;  // the first scan whose position the localizer published
@@ -35,6 +47,7 @@ struct ReplayResult {
   // The published pose (P16 scans) against the reference, with the default bounds.
   PublishedErrorFigures published;
   std::vector<ReplayMarkingChange> timeline;
+  std::vector<ReplayScanRow> rows;  // every scan
 };
 
 struct ReplayOptions {
@@ -53,5 +66,9 @@ struct ReplayOptions {
 
 ReplayResult ReplayLog(const MapSource& source, const OccupancyGrid& map,
                        const ReplayOptions& options);
+
+// CSV of the rows: time, marking, position source, published pose, estimate, reference, their
+// errors, the status measures (NaN written as empty) and the spread / re-registration flags.
+std::string ReplayCsv(const std::vector<ReplayScanRow>& rows);
 
 }  // namespace dsloc

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/io/map_server.h"
+#include "core/io/output_batch.h"
 #include "scenarios/log_replay.h"
 #include "scenarios/map_source.h"
 #include "scenarios/mcap/run_mcap.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct ReplayCliOptions {
   std::string log, map, localization;
+  std::string trajectory;  // per-scan CSV, if given
   McapCliOptions mcap;
   std::optional<std::uint64_t> seed;  // default 1
   bool features = false, json = false, quiet = false;
@@ -49,11 +51,14 @@ std::string ErrorLine(const TrajectoryError& e) {
 }
 
 int RunReplay(const ReplayCliOptions& o) {
-  if (!o.mcap.file.empty()) {
+  std::vector<std::string> outputs;
+  if (!o.mcap.file.empty()) outputs.push_back(o.mcap.file);
+  if (!o.trajectory.empty()) outputs.push_back(o.trajectory);
+  if (!outputs.empty()) {
     std::vector<std::string> inputs = MapSourceFiles(o.log);
     for (const std::string& f : MapServerFiles(o.map)) inputs.push_back(f);
     inputs.push_back(o.localization);
-    PrepareOutputs({o.mcap.file}, inputs);
+    PrepareOutputs(outputs, inputs);
   }
   ReplayOptions ro;  // bad parameters fail before the log is read
   ro.seed = o.seed.value_or(1);
@@ -76,6 +81,11 @@ int RunReplay(const ReplayCliOptions& o) {
   const ReplayResult r = o.mcap.file.empty()
                              ? ReplayLog(src, map, ro)
                              : WriteReplayMcap(o.mcap.file, src, map, ro, o.mcap.Export());
+  if (!o.trajectory.empty()) {
+    OutputBatch batch;
+    batch.Add(o.trajectory, ReplayCsv(r.rows));
+    batch.Commit();
+  }
   const TrajectoryError& e = r.after_p16;
   const TrajectoryError& e16 = r.in_p16;
   if (o.json) {
@@ -125,6 +135,9 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
                 "true is --features, map_resolution is refused)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");
   AddCarmenOptions(c, o->log_options);
+  c->add_option("--trajectory", o->trajectory,
+                "Write a CSV of every scan: marking, position source, published pose, estimate, "
+                "reference pose, their errors, v(s), reliability and corruption");
   c->add_flag("--json", o->json, "machine-readable output");
   c->add_flag("--quiet", o->quiet, "no progress on stderr");
   AddMcapOptions(c, o->mcap);

@@ -50,6 +50,9 @@ DiscreteStatusLocalizer::DiscreteStatusLocalizer(const OccupancyGrid& map,
       rival_rng_(Rng::Stream(seed, "localizer/rival")) {
   ValidateAmbiguityParams(params.ambiguity);
   ValidateReRegistrationParams(params.re_registration);
+  ValidateEstimateRefinementParams(params.refinement);
+  if (params.refinement.enabled)
+    refiner_ = std::make_unique<EstimateRefiner>(map_, params.refinement);
   const MapContext ctx{map_, *caster_, features_ ? &*features_ : nullptr};
   risf_ = MakeSimilarity("risf", ctx, params.similarity);
   if (features_) risf_asf_ = MakeSimilarity("risf+asf", ctx, params.similarity);
@@ -129,9 +132,23 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double corruption = kUnknown;
   if (dead_reckoning_) {
-    const std::vector<double> at_dead_reckoning = ReferenceRanges(*dead_reckoning_, scan);
+    std::vector<double> at_dead_reckoning = ReferenceRanges(*dead_reckoning_, scan);
     corruption = CorruptionPercent(InformativeBeams(scan, at_dead_reckoning), at_dead_reckoning,
                                    th.range_error_fraction);
+    // Beyond the paper: after a published scan the prediction is matched with the scan (as the
+    // estimate is below) and taken, the samples carried with it, when fewer beams disagree.
+    if (published_ && !blind) {
+      if (std::optional<Refinement> r = Refined(scan, *dead_reckoning_)) {
+        const double at_match =
+            CorruptionPercent(r->informative, r->ranges, th.range_error_fraction);
+        if (at_match < corruption) {
+          CarrySamples(*dead_reckoning_, r->pose);
+          dead_reckoning_ = r->pose;
+          at_dead_reckoning = std::move(r->ranges);
+          corruption = at_match;
+        }
+      }
+    }
     const ReRegistrationParams& rr = params_.re_registration;
     if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
         corruption > 100.0 - rr.below_reliability) {
@@ -140,6 +157,13 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
         corruption = *at_match;
       }
     }
+  }
+  // The published pose moved by the odometry (and matched), for the estimate's refinement.
+  std::optional<Refinement> prediction;
+  if (refiner_ && published_ && !blind && dead_reckoning_) {
+    std::vector<double> ranges = ReferenceRanges(*dead_reckoning_, scan);
+    LaserScan informative = InformativeBeams(scan, ranges);
+    prediction = Refinement{*dead_reckoning_, std::move(ranges), std::move(informative)};
   }
   step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);
   if (blind) step.status.dynamic = true;
@@ -192,10 +216,17 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     step.best = ModeEstimate(samples, filter_.best() ? *filter_.best() : ModeSample(samples));
     best_ref = ReferenceRanges(step.best, scan);
     best_informative = InformativeBeams(scan, best_ref);
-    step.status =
-        EvaluateStatus(SampleVariance(samples),
-                       ReliabilityPercent(best_informative, best_ref, th.range_error_fraction),
-                       step.status.corruption_percent, step.status.polygonal, th);
+    const double variance = SampleVariance(samples);
+    if (refiner_ && !blind && variance <= th.variance_m2) {
+      Refinement r = RefineEstimate(scan, {step.best, best_ref, best_informative}, prediction);
+      step.best = r.pose;
+      best_ref = std::move(r.ranges);
+      best_informative = std::move(r.informative);
+    }
+    const double reliability =
+        ReliabilityPercent(best_informative, best_ref, th.range_error_fraction);
+    step.status = EvaluateStatus(variance, reliability, step.status.corruption_percent,
+                                 step.status.polygonal, th);
     // A published estimate that jumps (another mode of the samples took the lead) is a new
     // convergence: it is checked again before it is published.
     const AmbiguityParams& a = params_.ambiguity;

@@ -74,6 +74,22 @@ class DiscreteStatusLocalizer {
   // the match was taken, none otherwise.
   std::optional<double> ReRegister(const LaserScan& scan, const Pose2& moved,
                                    const std::vector<double>& at_from);
+  // The samples (and the filter's best sample) moved rigidly so that `from` lands on `to`.
+  void CarrySamples(const Pose2& from, const Pose2& to);
+  // Beyond the paper (core/localizer/estimate_refinement.h): `pose` matched with the scan on the
+  // map's distance field, with the reference ranges there and the scan's informative beams
+  // against them; none without estimate refinement.
+  struct Refinement {
+    Pose2 pose;
+    std::vector<double> ranges;
+    LaserScan informative;
+  };
+  std::optional<Refinement> Refined(const LaserScan& scan, const Pose2& pose) const;
+  // The estimate after the update matched with the scan, taken (the samples carried with it)
+  // when more reliable; then, when it lies outside the refinement's window around the
+  // prediction of a published scan and the prediction is at least as reliable, the prediction.
+  Refinement RefineEstimate(const LaserScan& scan, Refinement estimate,
+                            const std::optional<Refinement>& prediction);
   void ResetConfirmation();  // a new search: nothing confirmed, no check counted
   bool Confirmable() const;  // the checks in a row have reached confirmations and evidence
 
@@ -102,6 +118,7 @@ class DiscreteStatusLocalizer {
   // The ambiguity check (built at its first use): whether the position has been published since
   // the last global start or respread, and whether a check has run since.
   std::unique_ptr<GlobalScanMatcher> matcher_;
+  std::unique_ptr<EstimateRefiner> refiner_;  // when params.refinement.enabled
   Rng rival_rng_;
   bool confirmed_ = false;
   bool checked_ = false;

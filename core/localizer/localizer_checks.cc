@@ -55,10 +55,7 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
   if (!Supersedes(evidence, r)) {
     return std::nullopt;
   }
-  const Pose2 motion = *match * from.Inverse();
-  const std::optional<Pose2> best = filter_.best();
-  filter_.SetSamples(Carried(filter_.samples(), from, *match),
-                     best ? std::optional<Pose2>(motion * *best) : std::nullopt);
+  CarrySamples(from, *match);
   filter_.ForgetRecentScores();  // the recent scores were of a cloud off the robot
   dead_reckoning_ = *match;
   scans_since_re_registration_ = 0;

@@ -8,6 +8,7 @@
 #include "core/filter/motion_model.h"
 #include "core/filter/particle_filter.h"
 #include "core/localizer/ambiguity_check.h"
+#include "core/localizer/estimate_refinement.h"
 #include "core/localizer/lost_detector.h"
 #include "core/localizer/re_registration.h"
 #include "core/sensor_model/similarity.h"
@@ -41,6 +42,9 @@ struct LocalizerParams {
   // samples off: wheel slip, a frozen encoder) is matched again in a window around it
   // (core/localizer/re_registration.h).
   ReRegistrationParams re_registration;
+  // Beyond the paper: a local estimate is matched with the scan on the map's distance field
+  // before the reliability is measured there (core/localizer/estimate_refinement.h).
+  EstimateRefinementParams refinement;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status
   // measures and the net run on every scan. Weights accumulate between updates (eq. (1) applied

@@ -1,7 +1,8 @@
 # Localizer parameters for `dsloc replay <log> --map map.yaml --localization this.yaml` on the
-# CARMEN logs of DSLOC_DATASETS_DIR/carmen (Intel, ACES, Freiburg 101): one scan every 1-3 s and
-# up to 1 m / 30 deg of odometry between two scans. The keys are those of a scenario's
+# CARMEN logs of DSLOC_DATASETS_DIR/carmen (all eight, one set for all): one scan every 1-3 s and
+# up to 1.5 m / 80 deg of odometry between two scans. The keys are those of a scenario's
 # `localization:` block (scenarios/README.md); anything not given keeps the library default.
+# Unknown start (1000 samples uniform over free space). Measured: core/MAPPING.md, "Replay".
 thresholds:
   # The corruption ratio is measured against the dead-reckoning pose before the update: after
   # 1 m of odometry its error alone puts more than half the beams beyond 10 % range error, and
@@ -9,3 +10,10 @@ thresholds:
   corruption_percent: 80
 # More updates in a row must fail before the detector calls the robot lost (sparse scans).
 lost_after_updates: 40
+# Sparse scans leave the best sample 0.1-0.3 m and a few degrees off, where a third of the beams
+# miss the 10 % band: the prediction and the estimate are matched with the scan on the map's
+# distance field (core/localizer/estimate_refinement.h).
+estimate_refinement: true
+# With the matched prediction carrying the samples, the odometry's own noise is small: at the
+# default 0.05 a 1 m step spreads the heading by 13 deg and the cloud diffuses between scans.
+motion_noise: [0.01, 0.01, 0.01, 0.01]

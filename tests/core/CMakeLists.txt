@@ -30,6 +30,7 @@ dsloc_add_test(dsloc_localizer_tests
     localizer/blind_scan_test.cc
     localizer/central_claim_test.cc
     localizer/discrete_status_localizer_test.cc
+    localizer/estimate_refinement_test.cc
     localizer/localizer_keys_test.cc
     localizer/localizer_places_test.cc
     localizer/lost_detector_test.cc

@@ -35,6 +35,9 @@ add_dependencies(dsloc_cli_map_tests dsloc)
 dsloc_add_test(dsloc_cli_map_real_log_tests SOURCES cli_map_real_log_test.cc LIBS dsloc_core)
 target_compile_definitions(dsloc_cli_map_real_log_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_map_real_log_tests dsloc)
+dsloc_add_test(dsloc_cli_replay_real_log_tests SOURCES cli_replay_real_log_test.cc LIBS dsloc_core)
+target_compile_definitions(dsloc_cli_replay_real_log_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
+add_dependencies(dsloc_cli_replay_real_log_tests dsloc)
 
 # Golden fingerprints of every shipped scenario (closed loop, sim, map build, replay).
 dsloc_add_test(dsloc_golden_tests SOURCES golden_trace_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -87,6 +87,33 @@ TEST(CliMap, ReplayRejectsAnUnknownLocalizationKey) {
   EXPECT_NE(r.err.find("bad_localization.yaml"), std::string::npos) << r.err;
 }
 
+// --trajectory: one CSV row per scan (marking, source, poses, errors, measures) after the header;
+// a folder as output is refused before anything is read, and nothing is written.
+TEST(CliMap, ReplayWritesOneTrajectoryRowPerScan) {
+  const std::string fig5 =
+      std::string(DSLOC_SOURCE_DIR) + "/scenarios/mapping/fig5_map_building.yaml";
+  const std::string map = Tmp("replay_csv_ref.yaml"), csv = Tmp("replay_rows.csv");
+  ASSERT_EQ(RunCli("map build " + fig5 + " --poses reference -o " + map).exit_code, 0);
+  const auto r = RunCli("replay " + fig5 + " --map " + map + " --quiet --json --trajectory " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("scan,time_s,marking,source,x,y,theta,best_x", 0), 0u) << header;
+  int rows = 0;
+  std::string first;
+  while (std::getline(in, line)) {
+    if (rows++ == 0) first = line;
+  }
+  EXPECT_EQ(rows, JsonNumber(r.out, "scans"));
+  // Scan 0 of an unknown start: in P17, nothing published (empty pose and error fields).
+  EXPECT_EQ(first.rfind("0,", 0), 0u) << first;
+  EXPECT_NE(first.find(",P2 P3 P6 P7 P10 P13 P17,unknown,,,,"), std::string::npos) << first;
+  const auto bad =
+      RunCli("replay " + fig5 + " --map " + map + " --quiet --trajectory " + testing::TempDir());
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+}
+
 // The published-error figures of a replay: over the P16 scans against the reference poses (the
 // same scans as error_in_p16), null where no scan was in P16.
 TEST(CliMap, ReplayReportsThePublishedErrorNullWithoutP16) {

@@ -146,9 +146,9 @@ TEST_P(ReplayGolden, TimelineIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Replay, ReplayGolden, ::testing::Values(
-    Golden{"replay/carmen_logs.yaml", 1, "74c7f9fdc50f2030"},
-    Golden{"replay/carmen_logs.yaml", 2, "4dc165d684809d46"},
-    Golden{"replay/carmen_logs.yaml", 3, "0a230e061630ffdf"}));
+    Golden{"replay/carmen_logs.yaml", 1, "3f8543b69a54864b"},
+    Golden{"replay/carmen_logs.yaml", 2, "af2d2ac78b16d993"},
+    Golden{"replay/carmen_logs.yaml", 3, "d841db89df2834bb"}));
 // clang-format on
 
 }  // namespace

@@ -1,0 +1,56 @@
+// The localizer's refinement of a pose on the map's distance field, and the rigid carry of the
+// samples onto a better pose. Source: core/localizer/estimate_refinement.h; core/LOCALIZER.md.
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "core/localizer/discrete_status_localizer.h"
+#include "core/localizer/re_registration.h"
+#include "core/matching/global_scan_matcher.h"
+#include "core/status/status_measures.h"
+
+namespace dsloc {
+
+void DiscreteStatusLocalizer::CarrySamples(const Pose2& from, const Pose2& to) {
+  const Pose2 motion = to * from.Inverse();
+  const std::optional<Pose2> best = filter_.best();
+  filter_.SetSamples(Carried(filter_.samples(), from, to),
+                     best ? std::optional<Pose2>(motion * *best) : std::nullopt);
+}
+
+std::optional<DiscreteStatusLocalizer::Refinement> DiscreteStatusLocalizer::Refined(
+    const LaserScan& scan, const Pose2& pose) const {
+  if (!refiner_) return std::nullopt;
+  Refinement r;
+  r.pose = refiner_->Refine(
+      ScanPointsInBase(scan, params_.laser_in_base, static_cast<int>(scan.ranges.size())), pose);
+  r.ranges = ReferenceRanges(r.pose, scan);
+  r.informative = InformativeBeams(scan, r.ranges);
+  return r;
+}
+
+DiscreteStatusLocalizer::Refinement DiscreteStatusLocalizer::RefineEstimate(
+    const LaserScan& scan, Refinement estimate, const std::optional<Refinement>& prediction) {
+  const double fraction = params_.thresholds.range_error_fraction;
+  const auto reliability = [fraction](const Refinement& r) {
+    return ReliabilityPercent(r.informative, r.ranges, fraction);
+  };
+  if (std::optional<Refinement> r = Refined(scan, estimate.pose)) {
+    if (reliability(*r) > reliability(estimate)) {
+      CarrySamples(estimate.pose, r->pose);
+      estimate = std::move(*r);
+    }
+  }
+  // A mode the refinement could not have reached from the prediction (a corridor's look-alike
+  // stretch) is a jump; the samples stay, so it wins once the scans support it better.
+  if (prediction) {
+    const EstimateRefinementParams& p = params_.refinement;
+    const Pose2 off = Between(prediction->pose, estimate.pose);
+    const bool jumped = std::abs(off.x) > p.window_xy || std::abs(off.y) > p.window_xy ||
+                        std::abs(off.theta) > p.window_theta;
+    if (jumped && reliability(*prediction) >= reliability(estimate)) estimate = *prediction;
+  }
+  return estimate;
+}
+
+}  // namespace dsloc
