@@ -38,6 +38,17 @@ void ValidateEstimateRefinementParams(const EstimateRefinementParams& p) {
   RequireNumberIn(p.window_theta, 0.0, 0.5, "estimate_refinement window_theta");
 }
 
+Vec2 ConstrainedShift(double ixx, double ixy, double iyy, Vec2 shift, double ratio) {
+  Eigen::Matrix2d h;
+  h << ixx, ixy, ixy, iyy;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(h);
+  const Eigen::Vector2d lambda = eigen.eigenvalues();  // ascending
+  if (lambda(0) >= ratio * lambda(1)) return shift;
+  const Eigen::Vector2d weak = eigen.eigenvectors().col(0);
+  const double along = weak.x() * shift.x + weak.y() * shift.y;
+  return {shift.x - along * weak.x(), shift.y - along * weak.y()};
+}
+
 EstimateRefiner::EstimateRefiner(const OccupancyGrid& map, const EstimateRefinementParams& p)
     : field_(map, kFieldCap) {
   match_.search_xy = p.window_xy;
@@ -47,17 +58,12 @@ EstimateRefiner::EstimateRefiner(const OccupancyGrid& map, const EstimateRefinem
 Pose2 EstimateRefiner::Refine(const std::vector<Vec2>& points_in_base,
                               const Pose2& estimate) const {
   const Pose2 matched = MatchOnField(field_, points_in_base, estimate, match_).pose;
-  // Degeneracy (Zhang et al. 2016): the part of the translation along a direction the scan does
-  // not constrain is dropped, so that in a corridor the position along it stays the estimate's.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(
-      TranslationInformation(field_, points_in_base, matched));
-  const Eigen::Vector2d lambda = eigen.eigenvalues();  // ascending
-  Eigen::Vector2d shift{matched.x - estimate.x, matched.y - estimate.y};
-  if (!(lambda(0) >= kDegenerateRatio * lambda(1))) {
-    const Eigen::Vector2d weak = eigen.eigenvectors().col(0);
-    shift -= weak * weak.dot(shift);
-  }
-  return {estimate.x + shift.x(), estimate.y + shift.y(), matched.theta};
+  // Along a direction the matched points do not constrain the position stays the estimate's.
+  const Eigen::Matrix2d h = TranslationInformation(field_, points_in_base, matched);
+  const Vec2 shift =
+      ConstrainedShift(h(0, 0), h(0, 1), h(1, 1), {matched.x - estimate.x, matched.y - estimate.y},
+                       kDegenerateRatio);
+  return {estimate.x + shift.x, estimate.y + shift.y, matched.theta};
 }
 
 }  // namespace dsloc

@@ -1,7 +1,5 @@
-// Refinement of a local estimate on the map's distance field: the scan's points matched in a small
-// window around it (correlative search, then Gauss-Newton), kept when the reliability rises.
-// Source: beyond Lee & Chung (2006); core/mapping/scan_match_field.h (Olson 2009, Hector SLAM);
-// Zhang, Kaess & Singh (2016) on degeneracy.
+// Refinement of a local estimate: the scan matched on the map's distance field around it.
+// Source: beyond Lee & Chung (2006); core/mapping/scan_match_field.h; Zhang et al. (2016).
 #pragma once
 
 #include <optional>
@@ -14,10 +12,10 @@
 
 namespace dsloc {
 
-// With sparse scans (a real log: one scan every 1-3 s, up to 1 m and 30 deg of odometry between
-// two) the samples around the robot lie centimetres to decimetres apart and the best of them is
-// 0.1-0.3 m and a few degrees off; at that error a third of the beams miss the 10 % range band
-// and the paper's reliability falls below 50 % at a right estimate. Off by default.
+// For logs with sparse scans (one every few seconds, a metre or more of odometry between two):
+// there the samples around the robot lie far apart, the best of them is off by more than the
+// paper's 10 % range band allows on many beams, and the reliability falls at a right estimate
+// (measured: core/MAPPING.md, "Replay of the real logs"). Off by default.
 struct EstimateRefinementParams {
   bool enabled = false;
   double window_xy = 0.15;    // m, half-width of the correlative window
@@ -26,6 +24,11 @@ struct EstimateRefinementParams {
 
 // Throws std::invalid_argument naming the key for non-finite or out-of-range values.
 void ValidateEstimateRefinementParams(const EstimateRefinementParams& p);
+
+// `shift` without its part along the direction the information [[ixx, ixy], [ixy, iyy]]
+// constrains least, when that direction's eigenvalue is below `ratio` times the other's
+// (degeneracy, Zhang, Kaess & Singh 2016: a corridor's length).
+Vec2 ConstrainedShift(double ixx, double ixy, double iyy, Vec2 shift, double ratio);
 
 class EstimateRefiner {
  public:

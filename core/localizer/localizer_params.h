@@ -42,8 +42,10 @@ struct LocalizerParams {
   // samples off: wheel slip, a frozen encoder) is matched again in a window around it
   // (core/localizer/re_registration.h).
   ReRegistrationParams re_registration;
-  // Beyond the paper: a local estimate is matched with the scan on the map's distance field
-  // before the reliability is measured there (core/localizer/estimate_refinement.h).
+  // Beyond the paper: the prediction (before the corruption ratio) and a local estimate (before
+  // the reliability) are matched with the scan on the map's distance field, and an estimate
+  // that jumped from the matched prediction is checked against it
+  // (core/localizer/estimate_refinement.h, core/LOCALIZER.md).
   EstimateRefinementParams refinement;
   // Beyond the paper (as AMCL's update_min_d / update_min_a): the filter update runs once the
   // robot has moved this far since the last one, or after `update_every_scans` scans; the status

@@ -35,22 +35,24 @@ DiscreteStatusLocalizer::Refinement DiscreteStatusLocalizer::RefineEstimate(
   const auto reliability = [fraction](const Refinement& r) {
     return ReliabilityPercent(r.informative, r.ranges, fraction);
   };
-  if (std::optional<Refinement> r = Refined(scan, estimate.pose)) {
-    if (reliability(*r) > reliability(estimate)) {
-      CarrySamples(estimate.pose, r->pose);
-      estimate = std::move(*r);
-    }
-  }
-  // A mode the refinement could not have reached from the prediction (a corridor's look-alike
-  // stretch) is a jump; the samples stay, so it wins once the scans support it better.
+  // The estimate's match when it is more reliable; the samples move only if it is published.
+  std::optional<Refinement> matched = Refined(scan, estimate.pose);
+  if (matched && !(reliability(*matched) > reliability(estimate))) matched.reset();
+  const Refinement& candidate = matched ? *matched : estimate;
+  // A mode the refinement could not have reached from the prediction (the correlative window,
+  // map axes) is a jump: the prediction stands when it is at least as reliable, and the samples
+  // stay, so the mode wins once the scans support it better.
   if (prediction) {
     const EstimateRefinementParams& p = params_.refinement;
-    const Pose2 off = Between(prediction->pose, estimate.pose);
-    const bool jumped = std::abs(off.x) > p.window_xy || std::abs(off.y) > p.window_xy ||
-                        std::abs(off.theta) > p.window_theta;
-    if (jumped && reliability(*prediction) >= reliability(estimate)) estimate = *prediction;
+    const bool jumped =
+        std::abs(candidate.pose.x - prediction->pose.x) > p.window_xy ||
+        std::abs(candidate.pose.y - prediction->pose.y) > p.window_xy ||
+        AngleDistance(candidate.pose.theta, prediction->pose.theta) > p.window_theta;
+    if (jumped && reliability(*prediction) >= reliability(candidate)) return *prediction;
   }
-  return estimate;
+  if (!matched) return estimate;
+  CarrySamples(estimate.pose, matched->pose);
+  return std::move(*matched);
 }
 
 }  // namespace dsloc

@@ -10,10 +10,10 @@ thresholds:
   corruption_percent: 80
 # More updates in a row must fail before the detector calls the robot lost (sparse scans).
 lost_after_updates: 40
-# Sparse scans leave the best sample 0.1-0.3 m and a few degrees off, where a third of the beams
-# miss the 10 % band: the prediction and the estimate are matched with the scan on the map's
-# distance field (core/localizer/estimate_refinement.h).
+# Sparse scans leave the best sample too far off for the 10 % band on many beams: the
+# prediction and the estimate are matched with the scan on the map's distance field
+# (core/localizer/estimate_refinement.h).
 estimate_refinement: true
 # With the matched prediction carrying the samples, the odometry's own noise is small: at the
-# default 0.05 a 1 m step spreads the heading by 13 deg and the cloud diffuses between scans.
+# default 0.05 a 1 m step spreads the heading by sqrt(0.05) rad and the cloud diffuses.
 motion_noise: [0.01, 0.01, 0.01, 0.01]

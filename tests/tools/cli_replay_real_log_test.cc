@@ -20,14 +20,15 @@ namespace {
 using testing_cli::RunCli;
 namespace fs = std::filesystem;
 
-// A (log, seed) the bars are measured not to hold for, pinned: its test fails the day they hold
-// (then it moves to the passing cases). Orebro has 18 odometry messages for 237 scans (1 m and
-// up to 77 deg between two scans); on the Infinite Corridor's seed 5 the estimate slides 1.05 m
-// along the featureless corridor for one scan.
+// Which of the bars a (log, seed) is measured to meet (core/MAPPING.md, "Replay of the real
+// logs"). A case that misses some is pinned: the bars it meets are asserted, and it fails the
+// day it meets all of them (then it moves to the passing cases).
 struct ReplayCase {
   const char* log;
   int seed;
-  bool known_failure;
+  bool early = true;      // first correct publication within the first 25 % of the scans
+  bool share = true;      // >= 80 % of the scans published from it on
+  bool within_1m = true;  // no published pose more than 1 m off
 };
 
 void PrintTo(const ReplayCase& c, std::ostream* os) { *os << c.log << "/" << c.seed; }
@@ -48,20 +49,29 @@ std::vector<std::string> Split(const std::string& line) {
   return out;
 }
 
-// Columns: 3 source, 13 published_error_m, 14 published_angle_error_deg (ReplayCsv).
+// The columns by their header names (ReplayCsv).
 ReplayFigures Figures(const std::string& csv_path) {
   std::ifstream in(csv_path);
   std::string line;
-  std::getline(in, line);  // header
+  std::getline(in, line);
+  const std::vector<std::string> header = Split(line);
+  const auto column = [&header](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << "no column " << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t source = column("source"), error_m = column("published_error_m"),
+                    angle_deg = column("published_angle_error_deg");
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) rows.push_back(Split(line));
   ReplayFigures f;
   f.scans = rows.size();
   std::size_t published_after = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const bool published = rows[i].at(3) == "localizer";
+    const bool published = rows[i].at(source) == "localizer";
     if (published) {
-      const double error = std::stod(rows[i].at(13)), angle = std::stod(rows[i].at(14));
+      const double error = std::stod(rows[i].at(error_m));
+      const double angle = std::stod(rows[i].at(angle_deg));
       f.worst_published_m = std::max(f.worst_published_m, error);
       if (!f.first_correct && error < 0.5 && angle < 10.0) f.first_correct = i;
     }
@@ -94,19 +104,25 @@ TEST_P(RealLogReplay, LocalisesFromAnUnknownStart) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ReplayFigures f = Figures(csv);
   ASSERT_GT(f.scans, 0u);
-  const bool early = f.first_correct && *f.first_correct <= f.scans / 4;
+  const bool early = f.first_correct.has_value() && *f.first_correct <= f.scans / 4;
   std::cerr << tag << ": first correct P16 at scan "
             << (f.first_correct ? std::to_string(*f.first_correct) : "never") << " of " << f.scans
             << ", " << 100.0 * f.share_after << " % published after it, worst published error "
             << f.worst_published_m << " m\n";
-  const bool bars = early && f.share_after >= 0.8 && f.worst_published_m <= 1.0;
-  if (c.known_failure) {
-    EXPECT_FALSE(bars) << tag << " now meets the bars: move it to the passing cases";
-    return;
+  const bool share = f.share_after >= 0.8, within_1m = f.worst_published_m <= 1.0;
+  if (c.early) {
+    EXPECT_TRUE(early) << "first correct publication not within the first 25 %";
   }
-  EXPECT_TRUE(early);
-  EXPECT_GE(f.share_after, 0.8);
-  EXPECT_LE(f.worst_published_m, 1.0);
+  if (c.share) {
+    EXPECT_TRUE(share) << 100.0 * f.share_after << " % published";
+  }
+  if (c.within_1m) {
+    EXPECT_TRUE(within_1m) << f.worst_published_m << " m";
+  }
+  if (!(c.early && c.share && c.within_1m)) {
+    EXPECT_FALSE(early && share && within_1m)
+        << tag << " now meets the bars: move it to the passing cases";
+  }
 }
 
 std::vector<ReplayCase> Cases() {
@@ -114,9 +130,11 @@ std::vector<ReplayCase> Cases() {
   for (const char* log : {"intel", "aces", "freiburg-101", "freiburg-079", "seattle", "belgioioso",
                           "orebro", "infinite-corridor"}) {
     for (int seed = 1; seed <= 5; ++seed) {
-      const bool known =
-          std::string(log) == "orebro" || (std::string(log) == "infinite-corridor" && seed == 5);
-      out.push_back({log, seed, known});
+      ReplayCase c{log, seed};
+      // No odometry to track with: the first correct publication comes late or never, and
+      // little is published after it; what is published is right.
+      if (std::string(log) == "orebro") c.early = c.share = false;
+      out.push_back(c);
     }
   }
   return out;

@@ -134,8 +134,8 @@ std::vector<LocalizerKey> CheckKeys() {
        {},
        {},
        "",
-       "a local estimate is matched with the scan on the map's distance field, kept if more "
-       "reliable",
+       "the prediction and a local estimate are matched with the scan on the map's distance "
+       "field (sparse scans: recorded logs)",
        [](const P& p) { return p.refinement.enabled ? 1.0 : 0.0; },
        [](P& p, double v) { p.refinement.enabled = v != 0.0; }},
       {"estimate_refinement_window_xy",

@@ -48,6 +48,17 @@ TEST(EstimateRefinement, RejectsOutOfRangeAndNonFiniteValuesNamingTheKey) {
   EXPECT_THAT(Message(p), HasSubstr("window_xy"));
 }
 
+TEST(EstimateRefinement, DropsTheShiftAlongAnUnconstrainedDirectionOnly) {
+  // Information 100 across (y) and 5 along (x), a corridor along x: the x part goes.
+  EXPECT_THAT(ConstrainedShift(5.0, 0.0, 100.0, {0.1, 0.04}, 0.1), VecNear(Vec2{0.0, 0.04}, 1e-12));
+  // The same turned by 45 deg: the part along (1, 1) / sqrt(2) goes.
+  const Vec2 turned = ConstrainedShift(52.5, -47.5, 52.5, {0.1, 0.1}, 0.1);
+  EXPECT_THAT(turned, VecNear(Vec2{0.0, 0.0}, 1e-12));
+  // Both directions constrained (ratio 0.2 >= 0.1), or nothing measured: the shift stays.
+  EXPECT_THAT(ConstrainedShift(20.0, 0.0, 100.0, {0.1, 0.04}, 0.1), VecNear(Vec2{0.1, 0.04}, 0.0));
+  EXPECT_THAT(ConstrainedShift(0.0, 0.0, 0.0, {0.1, 0.04}, 0.1), VecNear(Vec2{0.1, 0.04}, 0.0));
+}
+
 TEST(EstimateRefinement, MovesANearEstimateOntoTheTruePose) {
   const OccupancyGrid room = AsymmetricRoom();
   const Pose2 truth{2.0, 1.5, 0.3};
