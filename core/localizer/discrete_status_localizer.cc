@@ -131,10 +131,12 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // static again (t3); otherwise the net would skip every update (P11) and never find the robot.
   constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double corruption = kUnknown;
+  // The dead-reckoning pose with its reference ranges; kept (as matched) for the estimate's
+  // refinement after the update.
+  std::optional<Refinement> prediction;
   if (dead_reckoning_) {
-    std::vector<double> at_dead_reckoning = ReferenceRanges(*dead_reckoning_, scan);
-    corruption = CorruptionPercent(InformativeBeams(scan, at_dead_reckoning), at_dead_reckoning,
-                                   th.range_error_fraction);
+    Refinement at = RangesAt(scan, *dead_reckoning_);
+    corruption = CorruptionPercent(at.informative, at.ranges, th.range_error_fraction);
     // Beyond the paper: after a published scan the prediction is matched with the scan (as the
     // estimate is below) and taken, the samples carried with it, when fewer beams disagree.
     if (published_ && !blind) {
@@ -144,7 +146,7 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
         if (at_match < corruption) {
           CarrySamples(*dead_reckoning_, r->pose);
           dead_reckoning_ = r->pose;
-          at_dead_reckoning = std::move(r->ranges);
+          at = std::move(*r);
           corruption = at_match;
         }
       }
@@ -152,18 +154,14 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     const ReRegistrationParams& rr = params_.re_registration;
     if (published_ && !blind && scans_since_dynamic_ >= rr.after_dynamic_scans &&
         corruption > 100.0 - rr.below_reliability) {
-      if (const std::optional<double> at_match = ReRegister(scan, moved, at_dead_reckoning)) {
+      if (const std::optional<double> at_match = ReRegister(scan, moved, at.ranges)) {
         step.re_registered = true;
         corruption = *at_match;
       }
     }
-  }
-  // The published pose moved by the odometry (and matched), for the estimate's refinement.
-  std::optional<Refinement> prediction;
-  if (refiner_ && published_ && !blind && dead_reckoning_) {
-    std::vector<double> ranges = ReferenceRanges(*dead_reckoning_, scan);
-    LaserScan informative = InformativeBeams(scan, ranges);
-    prediction = Refinement{*dead_reckoning_, std::move(ranges), std::move(informative)};
+    if (refiner_ && published_ && !blind) {
+      prediction = step.re_registered ? RangesAt(scan, *dead_reckoning_) : std::move(at);
+    }
   }
   step.status = EvaluateStatus(kUnknown, kUnknown, corruption, polygonal, th);
   if (blind) step.status.dynamic = true;
@@ -218,7 +216,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
     best_informative = InformativeBeams(scan, best_ref);
     const double variance = SampleVariance(samples);
     if (refiner_ && !blind && variance <= th.variance_m2) {
-      Refinement r = RefineEstimate(scan, {step.best, best_ref, best_informative}, prediction);
+      Refinement r = RefineEstimate(
+          scan, {step.best, std::move(best_ref), std::move(best_informative)}, prediction);
       step.best = r.pose;
       best_ref = std::move(r.ranges);
       best_informative = std::move(r.informative);

@@ -85,6 +85,8 @@ class DiscreteStatusLocalizer {
     LaserScan informative;
   };
   std::optional<Refinement> Refined(const LaserScan& scan, const Pose2& pose) const;
+  // `pose` with the map's reference ranges there and the scan's informative beams against them.
+  Refinement RangesAt(const LaserScan& scan, const Pose2& pose) const;
   // The estimate after the update matched with the scan, taken (the samples carried with it)
   // when more reliable; then, when it lies outside the refinement's window around the
   // prediction of a published scan and the prediction is at least as reliable, the prediction.

@@ -21,10 +21,14 @@ void DiscreteStatusLocalizer::CarrySamples(const Pose2& from, const Pose2& to) {
 std::optional<DiscreteStatusLocalizer::Refinement> DiscreteStatusLocalizer::Refined(
     const LaserScan& scan, const Pose2& pose) const {
   if (!refiner_) return std::nullopt;
-  Refinement r;
-  r.pose = refiner_->Refine(
-      ScanPointsInBase(scan, params_.laser_in_base, static_cast<int>(scan.ranges.size())), pose);
-  r.ranges = ReferenceRanges(r.pose, scan);
+  return RangesAt(scan, refiner_->Refine(ScanPointsInBase(scan, params_.laser_in_base,
+                                                          static_cast<int>(scan.ranges.size())),
+                                         pose));
+}
+
+DiscreteStatusLocalizer::Refinement DiscreteStatusLocalizer::RangesAt(const LaserScan& scan,
+                                                                      const Pose2& pose) const {
+  Refinement r{pose, ReferenceRanges(pose, scan), {}};
   r.informative = InformativeBeams(scan, r.ranges);
   return r;
 }
