@@ -17,7 +17,12 @@ struct FieldSample {
 class ReferenceField {
  public:
   // Distances to the window's occupied cells, capped at max_distance (also outside the window).
-  ReferenceField(const OccupancyGrid& window, double max_distance);
+  // pyramid_levels > 0 also keeps, for h = 1..levels, the smallest distance over every
+  // 2^h x 2^h block of cells: the bounds of a branch-and-bound search (Olson 2009).
+  ReferenceField(const OccupancyGrid& window, double max_distance, int pyramid_levels = 0);
+  // The field of another window (same cap and levels), reusing the buffers: the registration
+  // rebuilds its window after every key scan.
+  void Rebuild(const OccupancyGrid& window);
 
   // Bilinear interpolation between the four cell centres around p.
   FieldSample At(Vec2 p) const;
@@ -25,6 +30,9 @@ class ReferenceField {
   // search moves by whole cells.
   CellIndex CellOf(Vec2 p) const;
   double AtCell(int x, int y) const;
+  // The smallest AtCell over the cells [x, x + 2^h) x [y, y + 2^h); h = 0 is AtCell.
+  double MinOverBlock(int h, int x, int y) const;
+  int pyramid_levels() const { return levels_; }
   double max_distance() const { return max_distance_; }
   double resolution() const { return resolution_; }
   bool empty() const { return empty_; }
@@ -35,7 +43,12 @@ class ReferenceField {
   Vec2 origin_;
   double max_distance_;
   bool empty_;
+  int levels_;
   std::vector<float> metres_;
+  std::vector<float> rows_;  // scratch of the pyramid's row pass
+  // pyramid_[h - 1]: (width + 2^h - 1) x (height + 2^h - 1) block minima, the block starting at
+  // cell (x, y) stored at (x + 2^h - 1, y + 2^h - 1).
+  std::vector<std::vector<float>> pyramid_;
 };
 
 }  // namespace dsloc

@@ -31,6 +31,10 @@ struct FieldMatch {
   int iterations = 0;         // Gauss-Newton steps taken
 };
 
+// The pyramid levels of a reference field that let the correlative search bound its whole
+// translation window with one block per heading (any number gives the same match, fewer is slower).
+int PyramidLevelsFor(const FieldMatchParams& params, double resolution);
+
 // points: end points in the sensor frame; predicted: sensor pose in the reference frame.
 FieldMatch MatchOnField(const ReferenceField& field, const std::vector<Vec2>& points,
                         const Pose2& predicted, const FieldMatchParams& params);

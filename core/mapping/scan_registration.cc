@@ -101,7 +101,11 @@ void ScanRegistrar::RebuildWindow(Vec2 centre) {
   });
   window_.emplace(std::move(g));
   if (p_.matcher == "field") {
-    field_.emplace(*window_, p_.field_cap);
+    if (field_) {
+      field_->Rebuild(*window_);
+    } else {
+      field_.emplace(*window_, p_.field_cap, PyramidLevelsFor(p_.field, p_.resolution));
+    }
   } else {
     caster_ = MakeRayCaster(p_.caster, *window_);
     features_ = p_.use_asf ? ExtractFeatureMap(*window_) : FeatureMap{};

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/support/pose_matchers.h"
 
 namespace dsloc {
@@ -33,6 +35,25 @@ TEST(ReferenceField, CapsDistancesAlsoOutsideTheWindow) {
   EXPECT_FLOAT_EQ(f.AtCell(100, 3), 0.2);
   EXPECT_FALSE(f.empty());
   EXPECT_TRUE(ReferenceField(OccupancyGrid(4, 4, 0.05, {}, Cell::kFree), 0.2).empty());
+}
+
+TEST(ReferenceField, PyramidHoldsTheSmallestDistanceOfEveryBlock) {
+  OccupancyGrid g(23, 17, 0.05, {}, Cell::kFree);  // odd sizes: blocks cross every edge
+  for (int k = 0; k < 9; ++k) g.Set({(k * 7) % 23, (k * 5 + 3) % 17}, Cell::kOccupied);
+  const ReferenceField f(g, 0.4, 3);
+  ASSERT_EQ(f.pyramid_levels(), 3);
+  for (int h = 0; h <= 3; ++h) {
+    const int size = 1 << h;
+    for (int y = -size - 1; y <= 18; ++y) {
+      for (int x = -size - 1; x <= 24; ++x) {
+        double expected = f.AtCell(-100, -100);  // the cap
+        for (int j = y; j < y + size; ++j) {
+          for (int i = x; i < x + size; ++i) expected = std::min(expected, f.AtCell(i, j));
+        }
+        ASSERT_EQ(f.MinOverBlock(h, x, y), expected) << "level " << h << " at " << x << ", " << y;
+      }
+    }
+  }
 }
 
 }  // namespace

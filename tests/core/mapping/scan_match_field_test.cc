@@ -78,5 +78,32 @@ TEST(MatchOnField, GaussNewtonDoesNotLeaveTheCorrelativeBasin) {
   EXPECT_LE(std::abs(moved.y), p.search_xy + 0.05 + 1e-9);
 }
 
+TEST(MatchOnField, BranchAndBoundFindsTheExhaustiveSearchsWinner) {
+  // Without a pyramid every pose of the window is scored; with one, blocks are cut by their
+  // bounds. The winner (and so the refined pose) must be the same, ties included: a symmetric room
+  // and a ring of readings seen from its centre give equal scores.
+  const OccupancyGrid room = Box(120, 80, true);
+  const ReferenceField exhaustive(room, 0.5, 0);
+  const FieldMatchParams p;
+  const ReferenceField bounded(room, 0.5, PyramidLevelsFor(p, 0.05));
+  ASSERT_EQ(bounded.pyramid_levels(), 4);  // 13 x 13 translations in one 16 x 16 block
+  std::vector<Vec2> ring;
+  for (int i = 0; i < 90; ++i) ring.push_back({0.4 * std::cos(i * 0.07), 0.4 * std::sin(i * 0.07)});
+  const std::vector<std::pair<Pose2, std::vector<Vec2>>> cases = {
+      {{2.17, 1.88, 0.38}, EndPoints(room, {2.0, 2.0, 0.3})},
+      {{4.6, 3.1, -2.0}, EndPoints(room, {4.5, 3.3, -1.9})},
+      {{1.65, 1.65, 0.0}, ring},
+      {{3.0, 2.0, 0.0}, EndPoints(Box(120, 80, false), {3.0, 2.0, 0.0})}};
+  for (const auto& [predicted, points] : cases) {
+    const FieldMatch a = MatchOnField(exhaustive, points, predicted, p);
+    const FieldMatch b = MatchOnField(bounded, points, predicted, p);
+    EXPECT_EQ(a.coarse_score, b.coarse_score);
+    EXPECT_EQ(a.pose.x, b.pose.x);
+    EXPECT_EQ(a.pose.y, b.pose.y);
+    EXPECT_EQ(a.pose.theta, b.pose.theta);
+    EXPECT_LT(b.candidates, a.candidates);  // the point of the bounds
+  }
+}
+
 }  // namespace
 }  // namespace dsloc
