@@ -3,7 +3,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(dsloc_installed_libraries dsloc_common dsloc_map dsloc_features dsloc_raycast
-    dsloc_sensor_model dsloc_filter dsloc_status dsloc_petri dsloc_matching dsloc_localizer dsloc_mapping
+    dsloc_sensor_model dsloc_filter dsloc_status dsloc_petri dsloc_matching dsloc_localizer dsloc_pose_graph dsloc_mapping
     dsloc_planning dsloc_core dsloc_core_io)
 install(TARGETS ${dsloc_installed_libraries} EXPORT dslocTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

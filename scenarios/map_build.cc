@@ -14,6 +14,8 @@ MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o
   p.laser_mount = src.laser_mount;
   p.initial_pose = src.reference.front();
   p.registration = o.registration && !o.reference_poses;
+  p.loops.enabled = o.loop_closure;
+  p.loops.resolution = o.resolution;
   MapBuildReport out;
   if (o.reference_poses) {
     out.map.poses = src.reference;

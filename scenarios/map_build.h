@@ -19,6 +19,7 @@ struct MapBuildOptions {
   bool original_himm = false;    // the paper's 0..15 HIMM with GRO, else the modified one
   bool reference_poses = false;  // place the scans at the reference poses (no registration)
   bool registration = true;      // false: odometry poses only
+  bool loop_closure = true;      // false: the front end's poses, no pose graph
   std::string matcher = "field";
   double resolution = 0.05;  // m per cell
   MapProgress progress;      // of the registration

@@ -27,7 +27,7 @@ struct BuildOptions {
   std::string input, output, himm = "modified", poses = "registered", matcher = "field";
   std::string trajectory;  // CSV of the built poses against the reference, if given
   double resolution = 0.05;
-  bool no_registration = false, json = false;
+  bool no_registration = false, no_loop_closure = false, json = false;
   CarmenCliOptions log;
 };
 
@@ -41,6 +41,7 @@ int RunBuild(const BuildOptions& o) {
   mo.original_himm = o.himm == "original";
   mo.reference_poses = o.poses == "reference";
   mo.registration = !o.no_registration;
+  mo.loop_closure = !o.no_loop_closure;
   mo.matcher = o.matcher;
   mo.resolution = o.resolution;
   const int n = static_cast<int>(src.inputs.size());
@@ -66,6 +67,7 @@ int RunBuild(const BuildOptions& o) {
     j["scans"] = src.inputs.size();
     j["registered"] = r.registered;
     j["rejected"] = r.rejected;
+    j["loop_closures"] = r.loop_closures;
     j["himm"] = o.himm;
     j["occupied_cells"] = r.grid.CountOf(Cell::kOccupied);
     j["ate_mean_m"] = JsonFixed(ate.mean, 4);
@@ -83,7 +85,8 @@ int RunBuild(const BuildOptions& o) {
     std::cout << JsonText(j) << "\n";
   } else {
     std::cout << "scans       " << src.inputs.size() << " (" << r.registered << " registered, "
-              << r.rejected << " kept the odometry prediction)\n"
+              << r.rejected << " kept the odometry prediction, " << r.loop_closures
+              << " loop closures)\n"
               << "map         " << o.output << " (" << r.grid.width() << " x " << r.grid.height()
               << " cells, " << r.grid.CountOf(Cell::kOccupied) << " occupied, " << o.himm
               << " HIMM)\n"
@@ -155,6 +158,8 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
   build->add_option("--poses", b->poses, "registered, or reference (the log's corrected poses)")
       ->check(CLI::IsMember({"registered", "reference"}));
   build->add_flag("--no-registration", b->no_registration, "odometry poses only");
+  build->add_flag("--no-loop-closure", b->no_loop_closure,
+                  "the registration's poses without the loop closures' pose graph");
   build->add_option("--trajectory", b->trajectory,
                     "CSV of the built poses vs the reference poses (time_s,x,y,theta,ref_...)");
   build

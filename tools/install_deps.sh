@@ -13,7 +13,7 @@ packages=(
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libsqlite3-dev parallel
   nlohmann-json3-dev graphviz
-  libzstd-dev
+  libzstd-dev libceres-dev
   gnuplot-nox
   clang-14 libclang-rt-14-dev
 )

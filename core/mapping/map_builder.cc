@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/pose_graph/pose_graph_2d.h"
+
 namespace dsloc {
 
 std::vector<Pose2> OdometryPoses(const std::vector<MapInput>& inputs, const Pose2& initial_pose) {
@@ -62,6 +64,35 @@ OccupancyGrid GridFromPoses(const std::vector<MapInput>& inputs, const std::vect
   return himm.ToGrid();
 }
 
+namespace {
+
+// The front end's poses corrected by the pose graph of its relative poses and the loop closures.
+std::vector<Pose2> CloseLoops(const std::vector<MapInput>& inputs, const std::vector<Pose2>& poses,
+                              const std::vector<int>& keys, const MapBuilderParams& p, int* found) {
+  std::vector<LaserScan> scans;
+  scans.reserve(inputs.size());
+  for (const MapInput& in : inputs) scans.push_back(in.scan);
+  const std::vector<LoopClosure> loops =
+      FindLoopClosures(scans, poses, keys, p.laser_mount, p.loops);
+  *found = static_cast<int>(loops.size());
+  std::vector<PoseConstraint> cs;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    cs.push_back({static_cast<int>(i - 1), static_cast<int>(i), Between(poses[i - 1], poses[i]),
+                  p.sequence_sigma_xy, p.sequence_sigma_theta, false});
+  }
+  for (const LoopClosure& l : loops) {
+    cs.push_back({l.anchor, l.node, l.relative, p.loop_sigma_xy, p.loop_sigma_theta, true});
+  }
+  if (loops.empty()) return poses;
+  PoseGraphSummary summary;
+  PoseGraphOptions po;
+  po.robust_scale = p.loop_robust_scale;
+  std::vector<Pose2> out = OptimizePoseGraph(poses, cs, po, &summary);
+  return summary.usable ? out : poses;
+}
+
+}  // namespace
+
 MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderParams& p,
                         const MapProgress& progress) {
   MapBuildResult out;
@@ -69,6 +100,7 @@ MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderPar
   ScanRegistrar registrar(p.registrar);
   const Pose2 mount_inv = p.laser_mount.Inverse();
   std::optional<Pose2> last_key;  // robot pose of the last scan added to the reference
+  std::vector<int> keys;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const Pose2 predicted =
         i == 0 ? p.initial_pose
@@ -94,8 +126,12 @@ MapBuildResult BuildMap(const std::vector<MapInput>& inputs, const MapBuilderPar
     if (p.registration && add && key) {
       registrar.Add(pose * p.laser_mount, inputs[i].scan);
       last_key = pose;
+      keys.push_back(static_cast<int>(i));
     }
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(inputs.size()));
+  }
+  if (p.registration && p.loops.enabled && inputs.size() > 1) {
+    out.poses = CloseLoops(inputs, out.poses, keys, p, &out.loop_closures);
   }
   out.grid = GridFromPoses(inputs, out.poses, p);
   if (p.extract_features) out.features = ExtractFeatureMap(out.grid);

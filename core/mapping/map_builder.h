@@ -5,11 +5,12 @@
 #include <functional>
 #include <vector>
 
-#include "core/features/feature_map.h"
-#include "core/mapping/himm.h"
 #include "core/common/laser_scan.h"
-#include "core/map/occupancy_grid.h"
 #include "core/common/pose2.h"
+#include "core/features/feature_map.h"
+#include "core/map/occupancy_grid.h"
+#include "core/mapping/himm.h"
+#include "core/mapping/loop_closure.h"
 #include "core/mapping/scan_registration.h"
 
 namespace dsloc {
@@ -34,15 +35,24 @@ struct MapBuilderParams {
   double map_range = 30.0;      // m, longer readings are not mapped
   double margin = 1.0;          // m around the mapped end points
   bool extract_features = true;
+  // Pose graph after the front end: every scan a pose, consecutive scans joined by the front
+  // end's relative pose (sigma_xy per axis, sigma_theta), loop closures robustly (core/pose_graph).
+  LoopClosureParams loops;
+  double sequence_sigma_xy = 0.03;      // m
+  double sequence_sigma_theta = 0.005;  // rad
+  double loop_sigma_xy = 0.05;          // m
+  double loop_sigma_theta = 0.01;       // rad
+  double loop_robust_scale = 1.0;       // sigmas, of the closures' Cauchy loss
 };
 
 struct MapBuildResult {
   std::vector<Pose2> poses;  // corrected robot poses, one per input
   OccupancyGrid grid{1, 1, 0.05};
   FeatureMap features;
-  int registered = 0;  // scans whose registration was accepted
-  int rejected = 0;    // scans whose match was rejected (prediction kept, not added)
-  int novel = 0;       // scans seeing mostly unmapped space (prediction kept, added)
+  int registered = 0;     // scans whose registration was accepted
+  int rejected = 0;       // scans whose match was rejected (prediction kept, not added)
+  int novel = 0;          // scans seeing mostly unmapped space (prediction kept, added)
+  int loop_closures = 0;  // constraints found by the loop closure search
 };
 
 // Progress callback: (scans done, total).

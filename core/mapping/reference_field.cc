@@ -9,8 +9,7 @@
 
 namespace dsloc {
 
-ReferenceField::ReferenceField(const OccupancyGrid& window, double max_distance,
-                               int pyramid_levels)
+ReferenceField::ReferenceField(const OccupancyGrid& window, double max_distance, int pyramid_levels)
     : max_distance_(max_distance), levels_(pyramid_levels) {
   pyramid_.resize(static_cast<std::size_t>(std::max(levels_, 0)));
   Rebuild(window);
@@ -64,23 +63,6 @@ void ReferenceField::Rebuild(const OccupancyGrid& window) {
       }
     }
   }
-}
-
-double ReferenceField::MinOverBlock(int h, int x, int y) const {
-  if (h == 0) return AtCell(x, y);
-  const int pad = (1 << h) - 1;
-  const int i = x + pad, j = y + pad, w = width_ + pad;
-  if (i < 0 || j < 0 || i >= w || j >= height_ + pad) return static_cast<float>(max_distance_);
-  return pyramid_[static_cast<std::size_t>(h - 1)]
-                 [static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                  static_cast<std::size_t>(i)];
-}
-
-double ReferenceField::AtCell(int x, int y) const {
-  // Outside: the cap as stored inside (a float), so that a cell reads the same on either side.
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) return static_cast<float>(max_distance_);
-  return metres_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                 static_cast<std::size_t>(x)];
 }
 
 CellIndex ReferenceField::CellOf(Vec2 p) const {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/map/occupancy_grid.h"
 #include "core/common/pose2.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 
@@ -29,9 +29,22 @@ class ReferenceField {
   // The cell holding p, and the distance of a cell (capped; outside the window too): the coarse
   // search moves by whole cells.
   CellIndex CellOf(Vec2 p) const;
-  double AtCell(int x, int y) const;
+  double AtCell(int x, int y) const {
+    // Outside: the cap as stored inside (a float), so that a cell reads the same on either side.
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return static_cast<float>(max_distance_);
+    return metres_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                   static_cast<std::size_t>(x)];
+  }
   // The smallest AtCell over the cells [x, x + 2^h) x [y, y + 2^h); h = 0 is AtCell.
-  double MinOverBlock(int h, int x, int y) const;
+  double MinOverBlock(int h, int x, int y) const {
+    if (h == 0) return AtCell(x, y);
+    const int pad = (1 << h) - 1;
+    const int i = x + pad, j = y + pad, w = width_ + pad;
+    if (i < 0 || j < 0 || i >= w || j >= height_ + pad) return static_cast<float>(max_distance_);
+    return pyramid_[static_cast<std::size_t>(h - 1)]
+                   [static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                    static_cast<std::size_t>(i)];
+  }
   int pyramid_levels() const { return levels_; }
   double max_distance() const { return max_distance_; }
   double resolution() const { return resolution_; }

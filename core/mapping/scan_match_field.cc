@@ -30,12 +30,16 @@ struct Heading {
 // first pose in (heading, dy, dx) order.
 class Correlative {
  public:
-  Correlative(const ReferenceField& field, const std::vector<Vec2>& points,
-              const Pose2& predicted, const FieldMatchParams& p)
-      : field_(field), predicted_(predicted), p_(p), res_(field.resolution()),
+  Correlative(const ReferenceField& field, const std::vector<Vec2>& points, const Pose2& predicted,
+              const FieldMatchParams& p)
+      : field_(field),
+        predicted_(predicted),
+        p_(p),
+        res_(field.resolution()),
         n_xy_(static_cast<int>(std::ceil(p.search_xy / res_))),
         n_t_(static_cast<int>(std::ceil(p.search_theta / p.step_theta))),
-        side_(2 * n_xy_ + 1), inv_n_(1.0 / static_cast<double>(points.size())),
+        side_(2 * n_xy_ + 1),
+        inv_n_(1.0 / static_cast<double>(points.size())),
         table_step_(res_ / 16.0) {
     // exp(-d^2 / 2 sigma^2) tabulated in res / 16 steps up to the field's cap.
     gauss_.resize(static_cast<std::size_t>(field.max_distance() / table_step_) + 2);
@@ -110,7 +114,8 @@ class Correlative {
   void Explore(const Heading& h, int level, int x0, int y0, double bound) {
     if (bound < best_.coarse_score) return;
     if (level == 0) {
-      const long order = (static_cast<long>(h.k + n_t_) * side_ + (y0 + n_xy_)) * side_ + (x0 + n_xy_);
+      const long order =
+          (static_cast<long>(h.k + n_t_) * side_ + (y0 + n_xy_)) * side_ + (x0 + n_xy_);
       if (bound > best_.coarse_score || (bound == best_.coarse_score && order < best_order_)) {
         best_.coarse_score = bound;
         best_.pose = {predicted_.x + x0 * res_, predicted_.y + y0 * res_,

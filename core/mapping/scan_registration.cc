@@ -1,5 +1,6 @@
 // Scan registration: ordered hit store, local reference window, coarse-to-fine RISF search.
-// Source: Lee & Chung (2006) Sec. II-C; RISF eq. (2)-(3), ASF eq. (4) through core/sensor_model/similarity.h.
+// Source: Lee & Chung (2006) Sec. II-C; RISF eq. (2)-(3), ASF eq. (4) through
+// core/sensor_model/similarity.h.
 #include "core/mapping/scan_registration.h"
 
 #include <algorithm>
@@ -104,7 +105,8 @@ void ScanRegistrar::RebuildWindow(Vec2 centre) {
     if (field_) {
       field_->Rebuild(*window_);
     } else {
-      field_.emplace(*window_, p_.field_cap, PyramidLevelsFor(p_.field, p_.resolution));
+      field_.emplace(*window_, p_.field_cap,
+                     p_.branch_and_bound ? PyramidLevelsFor(p_.field, p_.resolution) : 0);
     }
   } else {
     caster_ = MakeRayCaster(p_.caster, *window_);

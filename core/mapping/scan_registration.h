@@ -7,14 +7,14 @@
 #include <optional>
 #include <string>
 
-#include "core/mapping/certainty_tiles.h"
-#include "core/features/feature_map.h"
 #include "core/common/laser_scan.h"
-#include "core/map/occupancy_grid.h"
 #include "core/common/pose2.h"
-#include "core/raycast/ray_caster.h"
+#include "core/features/feature_map.h"
+#include "core/map/occupancy_grid.h"
+#include "core/mapping/certainty_tiles.h"
 #include "core/mapping/reference_field.h"
 #include "core/mapping/scan_match_field.h"
+#include "core/raycast/ray_caster.h"
 #include "core/sensor_model/similarity.h"
 
 namespace dsloc {
@@ -26,6 +26,9 @@ struct RegistrationParams {
   std::string matcher = "field";
   FieldMatchParams field;
   double field_cap = 0.5;  // m, distances are capped here
+  // The correlative search as a branch and bound (same result as the exhaustive search, which
+  // false selects: the benchmarks' baseline).
+  bool branch_and_bound = true;
   // Field matcher gating: registered when at least field_min_inliers of the end points lie within
   // inlier_distance of the reference; otherwise the prediction is kept, and the scan is added
   // when fewer than min_overlap_fraction of its end points land in observed cells ("novel"),

@@ -44,6 +44,7 @@ dsloc_add_test(dsloc_map_building_tests SANITIZE
     mapping/map_builder_test.cc
     mapping/reference_field_test.cc
     mapping/scan_match_field_test.cc
+    pose_graph/pose_graph_2d_test.cc
   LIBS dsloc_core)
 
 add_subdirectory(io)

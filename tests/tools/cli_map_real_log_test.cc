@@ -1,6 +1,6 @@
-// Real-data checks of `dsloc map build|compare` on three CARMEN logs: raw odometry + registration
-// against the map of the corrected (reference) poses (replay: cli_replay_real_log_test.cc).
-// Source: logs in DSLOC_DATASETS_DIR/carmen (Intel, ACES, Freiburg 101).
+// Real-data checks of `dsloc map build|compare` on the eight CARMEN logs: the log's odometry vs
+// registration + loop closures against the map of the corrected (reference) poses (replay:
+// cli_replay_real_log_test.cc). Source: logs in DSLOC_DATASETS_DIR/carmen; core/MAPPING.md.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,9 +22,11 @@ struct LogCase {
   // Regression bounds: the field matcher's figures x 1.5 (ATE) and x 0.5 (F1).
   double max_ate_mean;  // m, registered trajectory vs reference poses
   double min_f1;        // registered map vs reference-pose map, within one cell
-  // Where registration beats the raw odometry (measured), the test holds it to that.
+  // Where registration beats the log's odometry (measured), the test holds it to that; where it
+  // does not, the test pins that (it fails the day registration beats odometry there too).
   bool beats_odometry_ate;
   bool beats_odometry_f1;
+  double min_registered = 0.9;  // share of the scans whose registration was accepted
 };
 
 // Printed in CTest names (the default would print the bytes, a pointer among them).
@@ -55,22 +57,34 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   const double ate = JsonNumber(r2.out, "ate_mean_m"), f1 = JsonNumber(cmp.out, "f1");
   EXPECT_LT(ate, c.max_ate_mean);
   EXPECT_GT(f1, c.min_f1);
-  EXPECT_GT(JsonNumber(r2.out, "registered"), 0.9 * JsonNumber(r2.out, "scans"));
+  EXPECT_GT(JsonNumber(r2.out, "registered"), c.min_registered * JsonNumber(r2.out, "scans"));
+  const double odo_ate = JsonNumber(r3.out, "ate_mean_m"), odo_f1 = JsonNumber(cmp_odo.out, "f1");
   if (c.beats_odometry_ate) {
-    EXPECT_LT(ate, JsonNumber(r3.out, "ate_mean_m"));
+    EXPECT_LE(ate, odo_ate);
+  } else {
+    EXPECT_GT(ate, odo_ate) << "pinned: registration now beats odometry here (ATE)";
   }
   if (c.beats_odometry_f1) {
-    EXPECT_GT(f1, JsonNumber(cmp_odo.out, "f1"));
+    EXPECT_GE(f1, odo_f1);
+  } else {
+    EXPECT_LT(f1, odo_f1) << "pinned: registration now beats odometry here (F1)";
   }
 }
 
-// Measured ATE mean / F1, registered vs raw odometry: Freiburg 0.093 m / 0.700 vs 0.088 m /
-// 0.537 (this log's odometry is as good as registration without loop closure); ACES 0.161 m /
-// 0.526 vs 0.537 m / 0.146; Intel 0.243 m / 0.393 vs 1.316 m / 0.126.
+// Measured ATE mean (m) / F1, registered vs the log's odometry (core/MAPPING.md): intel 0.181 /
+// 0.501 vs 1.316 / 0.126; aces 0.154 / 0.569 vs 0.537 / 0.146; freiburg-101 0.053 / 0.954 vs
+// 0.088 / 0.537; freiburg-079 0.064 / 0.909 vs 0.038 / 0.921; seattle 0.212 / 0.460 vs 0.465 /
+// 0.335; belgioioso 0.527 / 0.418 vs 2.179 / 0.095; orebro 11.375 / 0.022 vs 13.160 / 0.024
+// (86 of 237 scans registered); infinite-corridor 16.01 / 0.037 vs 0.860 / 0.133.
 INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
-                         testing::Values(LogCase{"freiburg-101", 0.14, 0.35, false, true},
-                                         LogCase{"aces", 0.24, 0.26, true, true},
-                                         LogCase{"intel", 0.365, 0.2, true, true}),
+                         testing::Values(LogCase{"intel", 0.27, 0.25, true, true},
+                                         LogCase{"aces", 0.23, 0.28, true, true},
+                                         LogCase{"freiburg-101", 0.08, 0.48, true, true},
+                                         LogCase{"freiburg-079", 0.096, 0.45, false, false},
+                                         LogCase{"seattle", 0.32, 0.23, true, true},
+                                         LogCase{"belgioioso", 0.79, 0.21, true, true},
+                                         LogCase{"orebro", 17.1, 0.011, true, false, 0.3},
+                                         LogCase{"infinite-corridor", 24.0, 0.018, false, false}),
                          [](const auto& test_info) {
                            std::string n = test_info.param.name;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;

@@ -115,7 +115,7 @@ TEST(MapBuildGolden, Fig5MapsArePinned) {
   ASSERT_EQ(RunCli("map build " + in + " -o " + dir + "golden_reg.yaml").exit_code, 0);
   ASSERT_EQ(
       RunCli("map build " + in + " --no-registration -o " + dir + "golden_odo.yaml").exit_code, 0);
-  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "9a41b802027b2ede");
+  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "dfb727a0516237bc");
   EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "8a12f3c3eb925c06");
 }
 

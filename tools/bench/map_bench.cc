@@ -1,5 +1,5 @@
-// Benchmarks of map building: registration per scan as the reference grows, and the whole Intel
-// Research Lab log. Source: core/MAPPING.md (cost linear in the scan count).
+// Benchmarks of map building: registration per scan as the reference grows (branch and bound vs
+// the exhaustive search), the whole Intel and Freiburg 079 logs. Source: core/MAPPING.md.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -18,6 +18,12 @@ const CarmenLog& IntelLog() {
   return log;
 }
 
+const CarmenLog& Freiburg079Log() {
+  static const CarmenLog log =
+      ReadCarmenLog(std::string(DSLOC_DATASETS_DIR) + "/carmen/freiburg-079-corrected.log.gz");
+  return log;
+}
+
 bool HaveLogs(benchmark::State& state) {
   if (std::filesystem::exists(std::string(DSLOC_DATASETS_DIR) + "/carmen/intel-corrected.log.gz")) {
     return true;
@@ -27,12 +33,15 @@ bool HaveLogs(benchmark::State& state) {
 }
 
 // Registration of one scan after `range(0)` previous scans were added (reference poses): the
-// per-scan cost should stay flat as the number of previous scans grows.
+// per-scan cost should stay flat as the number of previous scans grows. range(1): 1 branch and
+// bound (shipped), 0 the exhaustive search (the baseline, same result).
 void BM_RegisterAfterPreviousScans(benchmark::State& state) {
   if (!HaveLogs(state)) return;
   const CarmenLog& log = IntelLog();
   const auto previous = static_cast<std::size_t>(state.range(0));
-  ScanRegistrar reg{RegistrationParams{}};
+  RegistrationParams rp;
+  rp.branch_and_bound = state.range(1) == 1;
+  ScanRegistrar reg{rp};
   for (std::size_t i = 0; i < previous; ++i) reg.Add(log.scans[i].laser_pose, log.scans[i].scan);
   const CarmenScan& s = log.scans[previous];
   for (auto _ : state) {
@@ -41,11 +50,7 @@ void BM_RegisterAfterPreviousScans(benchmark::State& state) {
   state.counters["reference_cells"] = static_cast<double>(reg.reference_cells());
 }
 BENCHMARK(BM_RegisterAfterPreviousScans)
-    ->Arg(10)
-    ->Arg(100)
-    ->Arg(300)
-    ->Arg(600)
-    ->Arg(900)
+    ->ArgsProduct({{10, 100, 300, 600, 900}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 // The whole Intel log: raw odometry + registration + modified HIMM + feature map.
@@ -59,6 +64,22 @@ void BM_BuildIntelMap(benchmark::State& state) {
   state.counters["scans"] = static_cast<double>(in.size());
 }
 BENCHMARK(BM_BuildIntelMap)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The whole Freiburg 079 log (4791 scans): range(0) 1 with the loop closures' pose graph
+// (shipped), 0 the front end alone.
+void BM_BuildFreiburg079Map(benchmark::State& state) {
+  if (!HaveLogs(state)) return;
+  std::vector<MapInput> in;
+  for (const CarmenScan& s : Freiburg079Log().scans) in.push_back({s.odometry, s.scan});
+  MapBuilderParams p;
+  p.initial_pose = Freiburg079Log().scans.front().laser_pose;
+  p.loops.enabled = state.range(0) == 1;
+  int closures = 0;
+  for (auto _ : state) closures = BuildMap(in, p).loop_closures;
+  state.counters["scans"] = static_cast<double>(in.size());
+  state.counters["loop_closures"] = closures;
+}
+BENCHMARK(BM_BuildFreiburg079Map)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace dsloc
