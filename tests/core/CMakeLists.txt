@@ -41,6 +41,7 @@ dsloc_add_test(dsloc_map_building_tests SANITIZE
   SOURCES
     mapping/certainty_tiles_test.cc
     mapping/himm_test.cc
+    mapping/loop_closure_test.cc
     mapping/map_builder_test.cc
     mapping/reference_field_test.cc
     mapping/scan_match_field_test.cc
