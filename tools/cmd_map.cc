@@ -45,9 +45,12 @@ int RunBuild(const BuildOptions& o) {
   mo.matcher = o.matcher;
   mo.resolution = o.resolution;
   const int n = static_cast<int>(src.inputs.size());
-  mo.progress = [n](int done, int) {
+  // The loop closure search follows the last scan (tens of seconds on a long log): say so.
+  const bool closing = mo.registration && mo.loop_closure && !mo.reference_poses;
+  mo.progress = [n, closing](int done, int) {
     if (done % 100 == 0 || done == n)
       std::cerr << "\rmap build: " << done << "/" << n << std::flush;
+    if (done == n && closing) std::cerr << ", loop closures and pose graph ..." << std::flush;
   };
   const MapBuildReport report = BuildMapFromSource(src, mo);
   if (!mo.reference_poses) std::cerr << "\n";
