@@ -71,11 +71,8 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   }
 }
 
-// Measured ATE mean (m) / F1, registered vs the log's odometry (core/MAPPING.md): intel 0.181 /
-// 0.501 vs 1.316 / 0.126; aces 0.154 / 0.569 vs 0.537 / 0.146; freiburg-101 0.053 / 0.954 vs
-// 0.088 / 0.537; freiburg-079 0.064 / 0.909 vs 0.038 / 0.921; seattle 0.212 / 0.460 vs 0.465 /
-// 0.335; belgioioso 0.527 / 0.418 vs 2.179 / 0.095; orebro 11.375 / 0.022 vs 13.160 / 0.024
-// (86 of 237 scans registered); infinite-corridor 16.01 / 0.037 vs 0.860 / 0.133.
+// The bounds come from the figures in core/MAPPING.md ("Loop closure and pose graph"): Orebro
+// registers 86 of its 237 scans; Freiburg 079, Orebro (F1) and the Infinite Corridor are pinned.
 INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
                          testing::Values(LogCase{"intel", 0.27, 0.25, true, true},
                                          LogCase{"aces", 0.23, 0.28, true, true},

@@ -71,8 +71,8 @@ TEST(FindLoopClosures, SecondLapClosesAtTheTrueRelativePose) {
     EXPECT_GE(l.inlier_fraction, 0.6);
     const Pose2 want =
         Between(truth[static_cast<std::size_t>(l.anchor)], truth[static_cast<std::size_t>(l.node)]);
-    // None beyond the search window's reach: a few slide along the corridor (measured: two of
-    // 100 by 0.50 and 0.56 m), which is what the pose graph's robust loss is for ...
+    // None beyond the search window's reach: a few slide along the corridor (core/MAPPING.md,
+    // "Accuracy of a closure"), which is what the pose graph's robust loss is for ...
     EXPECT_THAT(l.relative, PoseNear(want, 0.6, 0.025)) << l.anchor << " -> " << l.node;
     // ... and most as good as the lattice (the exact caster ends rays on cell faces).
     close +=
