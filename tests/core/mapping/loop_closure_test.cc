@@ -43,16 +43,22 @@ std::vector<Pose2> TwoLaps() {
   return out;
 }
 
+// A 181-beam half-circle scan (20 m) from each pose, by exact ray casting.
+std::vector<LaserScan> ScansAt(const OccupancyGrid& world, const std::vector<Pose2>& poses) {
+  const auto caster = MakeRayCaster("exact", world);
+  const BeamFan fan{-M_PI / 2, M_PI / 180, 181, 20.0};
+  std::vector<LaserScan> out;
+  for (const Pose2& pose : poses) {
+    out.push_back(
+        {fan.angle_min, fan.angle_increment, 0.1, fan.max_range, caster->Scan(pose, fan)});
+  }
+  return out;
+}
+
 TEST(FindLoopClosures, SecondLapClosesAtTheTrueRelativePose) {
   const OccupancyGrid world = Ring();
   const std::vector<Pose2> truth = TwoLaps();
-  const auto caster = MakeRayCaster("exact", world);
-  const BeamFan fan{-M_PI / 2, M_PI / 180, 181, 20.0};
-  std::vector<LaserScan> scans;
-  for (const Pose2& pose : truth) {
-    scans.push_back(
-        {fan.angle_min, fan.angle_increment, 0.1, fan.max_range, caster->Scan(pose, fan)});
-  }
+  const std::vector<LaserScan> scans = ScansAt(world, truth);
   // The front end drifts by 0.0003 rad per step: 0.04 rad and up to 0.35 m after one lap.
   std::vector<Pose2> front{truth.front()};
   for (std::size_t i = 1; i < truth.size(); ++i) {
@@ -86,13 +92,7 @@ TEST(FindLoopClosures, NothingWhenDisabledOrNoPlaceIsRevisited) {
   const OccupancyGrid world = Ring();
   std::vector<Pose2> poses = TwoLaps();
   poses.resize(100);  // most of one lap: no place seen twice 30 key scans apart
-  const auto caster = MakeRayCaster("exact", world);
-  const BeamFan fan{-M_PI / 2, M_PI / 180, 181, 20.0};
-  std::vector<LaserScan> scans;
-  for (const Pose2& pose : poses) {
-    scans.push_back(
-        {fan.angle_min, fan.angle_increment, 0.1, fan.max_range, caster->Scan(pose, fan)});
-  }
+  const std::vector<LaserScan> scans = ScansAt(world, poses);
   std::vector<int> keys;
   for (int i = 0; i < static_cast<int>(poses.size()); ++i) keys.push_back(i);
   LoopClosureParams p;
