@@ -2,14 +2,19 @@
 add_library(dsloc_sim STATIC)
 target_sources(dsloc_sim PRIVATE
   crowd.cc
+  crowd_contacts.cc
+  crowd_forces.cc
+  discs_in_view.cc
   lrf.cc
   physics_world.cc
   robot_body.cc
   simulation.cc
   social_force.cc
+  spatial_hash.cc
   trace.cc
   trace_diff.cc
   trace_format.cc
+  walker_contacts.cc
   world_yaml.cc
 )
 target_link_libraries(dsloc_sim PUBLIC dsloc_robots dsloc_core_io box2d::box2d nlohmann_json::nlohmann_json

@@ -7,13 +7,6 @@
 #include <string>
 
 namespace dsloc {
-namespace {
-
-Vec2 V(b2Vec2 v) { return {v.x, v.y}; }
-b2Vec2 B2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-
-}  // namespace
-
 Crowd::Crowd(const CrowdSpec& spec, std::uint64_t seed) : spec_(spec) {
   walkers_.resize(spec.walkers.size());
   for (std::size_t i = 0; i < spec.walkers.size(); ++i) {
@@ -30,7 +23,7 @@ Crowd::Crowd(const CrowdSpec& spec, std::uint64_t seed) : spec_(spec) {
 
 Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering) const {
   gathering = false;
-  const Vec2 pos = V(w.body->GetPosition());
+  const Vec2 pos = w.position;
   auto towards = [&](Vec2 goal, double slow_radius) {
     const Vec2 d = goal - pos;
     const double dist = d.Norm();
@@ -71,125 +64,82 @@ Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering)
   return towards(w.spec.route[w.next], 0.3);
 }
 
-void Crowd::Update(PhysicsWorld& world, double time, Vec2 robot, bool recompute_forces) {
+void Crowd::Schedule(double time) {
   // Spawn and despawn on schedule (in spec order: deterministic).
-  for (std::size_t i = 0; i < walkers_.size(); ++i) {
-    Walker& w = walkers_[i];
+  for (Walker& w : walkers_) {
     if (w.done) continue;
-    if (!w.body && time >= w.spec.spawn_time && time < w.spec.despawn_time) {
-      w.body = world.CreateCircleBody(w.spec.start, w.radius, spec_.mass,
-                                      {BodyKind::kPedestrian, static_cast<int>(i), spec_.height});
-      w.body->SetLinearDamping(0.0f);
+    if (!w.active && time >= w.spec.spawn_time && time < w.spec.despawn_time) {
+      w.active = true;
+      w.position = w.spec.start;
+      w.velocity = {};
     }
-    if (w.body) {
+    if (w.active) {
       const bool at_end = !w.spec.loop && w.spec.despawn_at_end && !w.spec.route.empty() &&
                           w.next >= w.spec.route.size();
-      const bool left =
-          w.leaving && w.spec.gather && w.spec.gather->leave_to &&
-          (V(w.body->GetPosition()) - *w.spec.gather->leave_to).Norm() < spec_.waypoint_tolerance;
+      const bool left = w.leaving && w.spec.gather && w.spec.gather->leave_to &&
+                        (w.position - *w.spec.gather->leave_to).Norm() < spec_.waypoint_tolerance;
       if (time >= w.spec.despawn_time || at_end || left) {
-        world.DestroyBody(w.body);
-        w.body = nullptr;
+        w.active = false;
         w.done = true;
       }
     }
   }
+}
+
+void Crowd::Update(const PhysicsWorld& world, double time, double dt, const CrowdRobot& robot,
+                   bool recompute_forces) {
+  Schedule(time);
+  active_.clear();
+  start_positions_.clear();
+  for (std::size_t i = 0; i < walkers_.size(); ++i) {
+    if (!walkers_[i].active) continue;
+    active_.push_back(i);
+    start_positions_.push_back(walkers_[i].position);
+  }
+  RefreshPairs();
   // Social forces from the state at the start of the tick, for every walker, then applied
   // together. They are recomputed at spec.force_hz and held in between (walkers re-decide at
-  // that rate, as in pedsim); the physics integrates them every tick.
+  // that rate, as in pedsim); the motion is integrated every tick.
   if (recompute_forces || accel_.size() != walkers_.size()) {
-    accel_ = ComputeAccelerations(world, time, robot);
+    ComputeAccelerations(world, time, robot.position);
   }
-  const SocialForceParams& p = spec_.params;
-  for (std::size_t i = 0; i < walkers_.size(); ++i) {
-    Walker& w = walkers_[i];
-    if (!w.body) continue;
-    w.body->ApplyForceToCenter(B2(w.body->GetMass() * accel_[i]), true);
-    const Vec2 v = V(w.body->GetLinearVelocity());
-    const double vmax = p.max_speed_factor * w.speed;
-    if (v.Norm() > vmax) w.body->SetLinearVelocity(B2((vmax / v.Norm()) * v));
-    if (v.Norm() > 0.05 && !w.standing) w.heading = std::atan2(v.y, v.x);
+  Integrate(dt);
+  ResolveContacts(world, robot);
+  discs_.clear();
+  for (const std::size_t i : active_) {
+    const Walker& w = walkers_[i];
+    discs_.push_back({w.position, w.radius, spec_.height, static_cast<int>(i)});
   }
 }
 
-std::vector<Vec2> Crowd::ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 robot) {
-  std::vector<Neighbour> people;
-  std::vector<std::size_t> index;
-  for (std::size_t i = 0; i < walkers_.size(); ++i) {
-    if (!walkers_[i].body) continue;
-    people.push_back({V(walkers_[i].body->GetPosition()), V(walkers_[i].body->GetLinearVelocity()),
-                      walkers_[i].radius});
-    index.push_back(i);
+void Crowd::RefreshPairs() {
+  // Half the skin is more than a walker moves in several ticks (<= 3 m/s).
+  constexpr double kSkin = 0.3;
+  bool fresh = paired_ == active_;
+  for (std::size_t a = 0; fresh && a < active_.size(); ++a) {
+    const Vec2 moved = start_positions_[a] - paired_at_[a];
+    fresh = Dot(moved, moved) <= 0.25 * kSkin * kSkin;
   }
-  const SocialForceParams& p = spec_.params;
-  std::vector<Vec2> accel(walkers_.size());
-  for (std::size_t a = 0; a < people.size(); ++a) {
-    Walker& w = walkers_[index[a]];
-    bool gathering = false;
-    const Vec2 desired = DesiredVelocity(w, time, robot, gathering);
-    w.standing = gathering && desired.Norm() == 0.0;
-    Vec2 acc = DrivingAcceleration(people[a].velocity, desired, p);
-    // The robot repels walkers like a person (it is a Box2D body anyway, this keeps them polite).
-    if (!gathering) {
-      acc = acc +
-            PersonRepulsion(people[a].position, people[a].velocity, w.radius, {robot, {}, 0.4}, p);
-    }
-    constexpr double kSlack = 0.5;
-    if ((people[a].position - w.cache_at).Norm() > kSlack) {
-      w.cache_at = people[a].position;
-      w.nearby = world.StaticFixturesNear(w.cache_at, p.obstacle_reach + kSlack);
-    }
-    for (const ObstaclePoint& o :
-         PhysicsWorld::NearbyAmong(w.nearby, people[a].position, p.obstacle_reach)) {
-      acc = acc + ObstacleRepulsion(people[a].position, w.radius, o.point, o.distance, p);
-    }
-    // Group cohesion: pulled towards the centroid of the rest of the group when far from it.
-    if (w.spec.group >= 0) {
-      Vec2 sum{};
-      int n = 0;
-      for (std::size_t b = 0; b < people.size(); ++b) {
-        if (b != a && walkers_[index[b]].spec.group == w.spec.group) {
-          sum = sum + people[b].position;
-          ++n;
-        }
-      }
-      if (n > 0) {
-        const Vec2 d = (1.0 / n) * sum - people[a].position;
-        const double excess = d.Norm() - 0.5 * std::sqrt(static_cast<double>(n + 1));
-        if (excess > 0.0) acc = acc + (p.group_strength * excess / d.Norm()) * d;
-      }
-    }
-    accel[index[a]] = acc;
+  if (fresh) return;
+  paired_ = active_;
+  paired_at_ = start_positions_;
+  pairs_.clear();
+  hash_.Build(start_positions_, spec_.params.interaction_radius + kSkin);
+  for (std::size_t a = 0; a < active_.size(); ++a) {
+    hash_.NeighboursAfter(a, near_);
+    for (const std::size_t b : near_) pairs_.emplace_back(active_[a], active_[b]);
   }
-  // Person-person repulsion, one exponential per pair.
-  const double reach2 = p.interaction_radius * p.interaction_radius;
-  for (std::size_t a = 0; a < people.size(); ++a) {
-    for (std::size_t b = a + 1; b < people.size(); ++b) {
-      const Vec2 d = people[b].position - people[a].position;
-      if (Dot(d, d) > reach2) continue;
-      const PairForce f = MutualRepulsion(people[a], people[b], p);
-      accel[index[a]] = accel[index[a]] + f.on_first;
-      accel[index[b]] = accel[index[b]] + f.on_second;
-    }
-  }
-  return accel;
 }
 
 std::vector<PedestrianState> Crowd::States() const {
   std::vector<PedestrianState> out;
   for (std::size_t i = 0; i < walkers_.size(); ++i) {
     const Walker& w = walkers_[i];
-    if (!w.body) continue;
+    if (!w.active) continue;
     const bool gathering = w.spec.gather.has_value() && !w.leaving;
-    out.push_back({static_cast<int>(i), V(w.body->GetPosition()), V(w.body->GetLinearVelocity()),
-                   w.heading, w.radius, gathering});
+    out.push_back({static_cast<int>(i), w.position, w.velocity, w.heading, w.radius, gathering});
   }
   return out;
-}
-
-int Crowd::ActiveCount() const {
-  return static_cast<int>(std::count_if(walkers_.begin(), walkers_.end(),
-                                        [](const Walker& w) { return w.body != nullptr; }));
 }
 
 }  // namespace dsloc

@@ -9,7 +9,8 @@ namespace dsloc {
 
 Lrf::Lrf(const LaserMount& mount, Rng rng) : mount_(mount), rng_(rng) {}
 
-SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self) {
+SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self,
+                        const std::vector<PedestrianDisc>& people) {
   SimulatedScan out;
   LaserScan& s = out.scan;
   const bool full_circle = mount_.fov >= 2.0 * 3.14159265358979323846 - 1e-9;
@@ -22,11 +23,16 @@ SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Bo
   const Pose2 laser = base * mount_.pose;
   ScanStats& st = out.stats;
   st.beams = mount_.beams;
+  in_view_.Build(people, laser, mount_.height, mount_.range_max, s.angle_min, s.angle_increment,
+                 mount_.beams);
   double sum = 0.0, min_r = kNoReturn;
   for (std::size_t i = 0; i < s.ranges.size(); ++i) {
     const double angle = laser.theta + s.BeamAngle(i);
-    const RayHit hit =
-        world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height, self);
+    RayHit hit = world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height, self);
+    const DiscHit person = in_view_.Nearest(static_cast<int>(i), angle);
+    if (person.range < hit.range && person.range <= mount_.range_max) {
+      hit = {person.range, BodyKind::kPedestrian, person.id};
+    }
     // Noise and dropout draws happen for every beam so the stream stays aligned across scenes.
     const double noise = rng_.Normal(0.0, 1.0) * mount_.noise_sd;
     const bool dropped = rng_.Uniform() < mount_.dropout;

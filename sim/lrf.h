@@ -1,5 +1,5 @@
-// A simulated laser range finder (SICK LMS200-like): height-aware Box2D ray casts with Gaussian
-// range noise and dropouts, reported with LaserScan semantics. Source: SICK LMS200 data sheet.
+// A simulated laser range finder (SICK LMS200-like): height-aware Box2D ray casts and moving
+// pedestrian discs, Gaussian range noise and dropouts, LaserScan semantics. Source: SICK LMS200.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -7,6 +7,7 @@
 #include "core/common/laser_scan.h"
 #include "core/common/random.h"
 #include "robots/robot_description.h"
+#include "sim/discs_in_view.h"
 #include "sim/physics_world.h"
 
 namespace dsloc {
@@ -29,12 +30,15 @@ class Lrf {
  public:
   Lrf(const LaserMount& mount, Rng rng);
   const LaserMount& mount() const { return mount_; }
-  // Scans from the laser mounted on a robot at `base` (map frame), ignoring the robot's own body.
-  SimulatedScan Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self);
+  // Scans from the laser mounted on a robot at `base` (map frame), ignoring the robot's own body;
+  // a beam ends at the world's first visible fixture or at the first of `people` it enters.
+  SimulatedScan Scan(const PhysicsWorld& world, const Pose2& base, const b2Body* self,
+                     const std::vector<PedestrianDisc>& people = {});
 
  private:
   LaserMount mount_;
   Rng rng_;
+  DiscsInView in_view_;  // reused by every scan
 };
 
 }  // namespace dsloc

@@ -304,21 +304,34 @@ std::vector<const b2Fixture*> PhysicsWorld::StaticFixturesNear(Vec2 p, double ra
 std::vector<ObstaclePoint> PhysicsWorld::NearbyAmong(
     const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius) {
   std::vector<ObstaclePoint> out;
+  NearbyAmong(candidates, p, radius, out);
+  return out;
+}
+
+void PhysicsWorld::NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p,
+                               double radius, std::vector<ObstaclePoint>& out) {
+  out.clear();
   for (const b2Fixture* f : candidates) {
     // Cheap reject: the fixture's bounding box is farther than `radius`.
     const b2AABB& box = f->GetAABB(0);
-    const double dx = std::max({box.lowerBound.x - p.x, 0.0, p.x - box.upperBound.x});
-    const double dy = std::max({box.lowerBound.y - p.y, 0.0, p.y - box.upperBound.y});
+    const double dx = std::max(0.0, std::max(box.lowerBound.x - p.x, p.x - box.upperBound.x));
+    const double dy = std::max(0.0, std::max(box.lowerBound.y - p.y, p.y - box.upperBound.y));
     if (f->GetShape()->GetChildCount() == 1 && dx * dx + dy * dy > radius * radius) continue;
     const ObstaclePoint o = NearestOnFixture(f, p);
     if (o.distance <= radius) out.push_back(o);
   }
-  std::sort(out.begin(), out.end(), [](const ObstaclePoint& a, const ObstaclePoint& b) {
+  // Nearest first (ties by point): an insertion sort, the lists being a handful long.
+  const auto before = [](const ObstaclePoint& a, const ObstaclePoint& b) {
     return a.distance < b.distance ||
            (a.distance == b.distance &&
             (a.point.x < b.point.x || (a.point.x == b.point.x && a.point.y < b.point.y)));
-  });
-  return out;
+  };
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    const ObstaclePoint o = out[i];
+    std::size_t j = i;
+    for (; j > 0 && before(o, out[j - 1]); --j) out[j] = out[j - 1];
+    out[j] = o;
+  }
 }
 
 std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) const {

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/map/occupancy_grid.h"
 #include "core/common/pose2.h"
+#include "core/map/occupancy_grid.h"
 #include "sim/world_description.h"
 
 namespace dsloc {
@@ -65,6 +65,9 @@ class PhysicsWorld {
   // The same restricted to `candidates` (a superset found earlier with StaticFixturesNear).
   static std::vector<ObstaclePoint> NearbyAmong(const std::vector<const b2Fixture*>& candidates,
                                                 Vec2 p, double radius);
+  // The same into `out` (cleared first), so a caller that keeps `out` allocates nothing.
+  static void NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius,
+                          std::vector<ObstaclePoint>& out);
   // Static fixtures whose bounding boxes come within `radius` of p, in tree order.
   std::vector<const b2Fixture*> StaticFixturesNear(Vec2 p, double radius) const;
 

@@ -31,7 +31,8 @@ Simulation::Simulation(const SimConfig& config)
 }
 
 std::vector<ScanEvent> Simulation::Step() {
-  crowd_.Update(*world_, time(), robot_->TruePose().Translation(), tick_ % force_period_ == 0);
+  crowd_.Update(*world_, time(), dt_, {robot_->TruePose().Translation(), robot_->body()},
+                tick_ % force_period_ == 0);
   robot_->BeforePhysics(dt_);
   world_->Step(dt_);
   ++tick_;
@@ -40,8 +41,8 @@ std::vector<ScanEvent> Simulation::Step() {
     if (tick_ % periods_[i] != phases_[i]) continue;
     const Pose2 truth = robot_->TruePose();
     events.push_back({tick_, static_cast<int>(i),
-                      robot_->lasers()[i].Scan(*world_, truth, robot_->body()), truth,
-                      robot_->OdometryPose()});
+                      robot_->lasers()[i].Scan(*world_, truth, robot_->body(), crowd_.Discs()),
+                      truth, robot_->OdometryPose()});
   }
   return events;
 }

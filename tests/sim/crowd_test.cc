@@ -15,10 +15,10 @@ struct Scene {
   Crowd crowd;
   double time = 0.0;
   explicit Scene(const CrowdSpec& spec) : crowd(spec, 42) {}
-  void Run(double seconds, Vec2 robot = {-50, -50}) {
+  void Run(double seconds, Vec2 robot = {-50, -50}, const b2Body* robot_body = nullptr) {
     const double dt = 0.01;
     for (int i = 0; i < static_cast<int>(std::lround(seconds / dt)); ++i) {
-      crowd.Update(world, time, robot, i % 2 == 0);
+      crowd.Update(world, time, dt, {robot, robot_body}, i % 2 == 0);
       world.Step(dt);
       time += dt;
     }
@@ -84,7 +84,39 @@ TEST(Crowd, WalkersKeepApartWhenCrossing) {
       }
     }
   }
-  EXPECT_GT(min_gap, -0.02);  // bodies never overlap beyond Box2D's slop
+  EXPECT_GT(min_gap, -0.02);  // bodies never overlap by more than 2 cm
+}
+
+// Walkers sent through a wall and through the robot's body stop at their outlines.
+TEST(Crowd, WallsAndTheRobotStopWalkers) {
+  CrowdSpec spec;
+  WalkerSpec into_wall;
+  into_wall.start = {8.0, 3.0};
+  into_wall.route = {{12.0, 3.0}};  // beyond the wall whose inner face is x = 9.9
+  into_wall.loop = false;
+  WalkerSpec into_robot;
+  into_robot.start = {2.0, 5.0};
+  into_robot.route = {{5.0, 5.0}};  // the robot's centre
+  into_robot.loop = false;
+  spec.walkers = {into_wall, into_robot};
+  spec.params.person_strength = 0.0;  // no repulsion: only the contacts keep them out
+  spec.params.obstacle_strength = 0.0;
+  Scene s(spec);
+  const Vec2 robot{5.0, 5.0};
+  b2Body* body = s.world.CreateCircleBody(robot, 0.4, 50.0, {BodyKind::kRobot, 0, 1.0});
+  double worst_wall = 1e9, worst_robot = 1e9;
+  for (int k = 0; k < 60; ++k) {
+    s.Run(0.1, robot, body);
+    for (const auto& p : s.crowd.States()) {
+      if (p.id == 0) worst_wall = std::min(worst_wall, 9.9 - p.position.x - p.radius);
+      if (p.id == 1)
+        worst_robot = std::min(worst_robot, (p.position - robot).Norm() - 0.4 - p.radius);
+    }
+  }
+  EXPECT_GT(worst_wall, -1e-3);
+  EXPECT_LT(worst_wall, 0.05);  // it did get there
+  EXPECT_GT(worst_robot, -1e-3);
+  EXPECT_LT(worst_robot, 0.05);
 }
 
 TEST(Crowd, GatherAroundTheRobotThenLeave) {

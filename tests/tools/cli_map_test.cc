@@ -108,7 +108,7 @@ TEST(CliMap, ReplayWritesOneTrajectoryRowPerScan) {
   EXPECT_EQ(rows, JsonNumber(r.out, "scans"));
   // Scan 0 of an unknown start: in P17, nothing published (empty pose and error fields).
   EXPECT_EQ(first.rfind("0,", 0), 0u) << first;
-  EXPECT_NE(first.find(",P2 P3 P6 P7 P10 P13 P17,unknown,,,,"), std::string::npos) << first;
+  EXPECT_NE(first.find(",P2 P3 P6 P8 P10 P13 P17,unknown,,,,"), std::string::npos) << first;
   const auto bad =
       RunCli("replay " + fig5 + " --map " + map + " --quiet --trajectory " + testing::TempDir());
   EXPECT_EQ(bad.exit_code, 2) << bad.err;

@@ -74,18 +74,18 @@ INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
     Golden{"paper/fig6_global_to_local.yaml", 1, "bf4f6c9257343675"},
     Golden{"paper/fig6_global_to_local.yaml", 2, "fa327f6e0945f189"},
     Golden{"paper/fig6_global_to_local.yaml", 3, "d5afc63952295832"},
-    Golden{"paper/fig8_crowd.yaml", 1, "bcd7c4d03ec4643e"},
-    Golden{"paper/fig8_crowd.yaml", 2, "13e4b3341119df6e"},
-    Golden{"paper/fig8_crowd.yaml", 3, "9f28f50d3c8ccba2"},
+    Golden{"paper/fig8_crowd.yaml", 1, "9e62aa74fc426544"},
+    Golden{"paper/fig8_crowd.yaml", 2, "d81716c402d5d28e"},
+    Golden{"paper/fig8_crowd.yaml", 3, "3706e7339266891f"},
     Golden{"paper/kidnapped.yaml", 1, "0d3fb81c152a530a"},
     Golden{"paper/kidnapped.yaml", 2, "37c6cc47d0145819"},
     Golden{"paper/kidnapped.yaml", 3, "3acb5545c8936be6"},
     Golden{"paper/polygonal_office.yaml", 1, "fd9a04d7a3d3ed28"},
     Golden{"paper/polygonal_office.yaml", 2, "8a270d1c16e7d988"},
     Golden{"paper/polygonal_office.yaml", 3, "a2da94fb81805bed"},
-    Golden{"paper/psr2_delivery.yaml", 1, "a4d72c37e778dd29"},
-    Golden{"paper/psr2_delivery.yaml", 2, "69c3e8d83498ceb7"},
-    Golden{"paper/psr2_delivery.yaml", 3, "e36c6586793fcdcb"}));
+    Golden{"paper/psr2_delivery.yaml", 1, "50a2ffe0b2db4dc0"},
+    Golden{"paper/psr2_delivery.yaml", 2, "4268b38b169611ee"},
+    Golden{"paper/psr2_delivery.yaml", 3, "105c8489de959026"}));
 // clang-format on
 
 class SimGolden : public ::testing::TestWithParam<Golden> {};
@@ -100,12 +100,12 @@ TEST_P(SimGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Sim, SimGolden, ::testing::Values(
-    Golden{"examples/hall_walk.yaml", 1, "b33fe0fc82b91fb3"},
-    Golden{"examples/hall_walk.yaml", 2, "e16384d84a4f66e8"},
-    Golden{"examples/hall_walk.yaml", 3, "2f97cc4ab409952b"},
-    Golden{"mapping/fig5_map_building.yaml", 1, "e39da125065a53dd"},
-    Golden{"mapping/fig5_map_building.yaml", 2, "ab7d87f842a5f5f3"},
-    Golden{"mapping/fig5_map_building.yaml", 3, "514e78156b45460d"}));
+    Golden{"examples/hall_walk.yaml", 1, "98e13753c21363fb"},
+    Golden{"examples/hall_walk.yaml", 2, "fc10ee6afcf664fa"},
+    Golden{"examples/hall_walk.yaml", 3, "bae5ac37c0d6298c"},
+    Golden{"mapping/fig5_map_building.yaml", 1, "9fdf72840bcd2e4d"},
+    Golden{"mapping/fig5_map_building.yaml", 2, "c3ccea3881ff900d"},
+    Golden{"mapping/fig5_map_building.yaml", 3, "df46fbd8e6dd5d7a"}));
 // clang-format on
 
 // The Fig. 5 map built by scan registration (and from odometry alone): the PGM's bytes.
@@ -115,8 +115,8 @@ TEST(MapBuildGolden, Fig5MapsArePinned) {
   ASSERT_EQ(RunCli("map build " + in + " -o " + dir + "golden_reg.yaml").exit_code, 0);
   ASSERT_EQ(
       RunCli("map build " + in + " --no-registration -o " + dir + "golden_odo.yaml").exit_code, 0);
-  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "dfb727a0516237bc");
-  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "8a12f3c3eb925c06");
+  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "18daac17aeae4aba");
+  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "a810ba107020442e");
 }
 
 // Replay of the simulated Fig. 5 run on its reference map with the CARMEN settings: the marking
@@ -146,9 +146,9 @@ TEST_P(ReplayGolden, TimelineIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Replay, ReplayGolden, ::testing::Values(
-    Golden{"replay/carmen_logs.yaml", 1, "3f8543b69a54864b"},
-    Golden{"replay/carmen_logs.yaml", 2, "af2d2ac78b16d993"},
-    Golden{"replay/carmen_logs.yaml", 3, "d841db89df2834bb"}));
+    Golden{"replay/carmen_logs.yaml", 1, "7aa258f920f73077"},
+    Golden{"replay/carmen_logs.yaml", 2, "43bebc6cbff13865"},
+    Golden{"replay/carmen_logs.yaml", 3, "d00981bb891088d8"}));
 // clang-format on
 
 }  // namespace
