@@ -5,12 +5,15 @@ target_sources(dsloc_sim PRIVATE
   crowd_contacts.cc
   crowd_forces.cc
   discs_in_view.cc
+  fixture_nearest.cc
   lrf.cc
   physics_world.cc
+  physics_world_raster.cc
   robot_body.cc
   simulation.cc
-  social_force.cc
   spatial_hash.cc
+  static_geometry.cc
+  static_geometry_build.cc
   trace.cc
   trace_diff.cc
   trace_format.cc

@@ -39,7 +39,7 @@ Vec2 Crowd::DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering)
           target + g->ring_radius * Vec2{std::cos(g->slot_angle), std::sin(g->slot_angle)};
       const Vec2 v = towards(slot, 0.3);
       if ((slot - pos).Norm() < 0.15) {
-        w.heading = std::atan2(target.y - pos.y, target.x - pos.x);
+        w.facing = target - pos;
         return {};
       }
       return v;
@@ -114,7 +114,7 @@ void Crowd::Update(const PhysicsWorld& world, double time, double dt, const Crow
 
 void Crowd::RefreshPairs() {
   // Half the skin is more than a walker moves in several ticks (<= 3 m/s).
-  constexpr double kSkin = 0.3;
+  constexpr double kSkin = 0.5;
   bool fresh = paired_ == active_;
   for (std::size_t a = 0; fresh && a < active_.size(); ++a) {
     const Vec2 moved = start_positions_[a] - paired_at_[a];
@@ -129,6 +129,13 @@ void Crowd::RefreshPairs() {
     hash_.NeighboursAfter(a, near_);
     for (const std::size_t b : near_) pairs_.emplace_back(active_[a], active_[b]);
   }
+  // Pairs that can come within the contact margin (0.1 m) of touching before the next list: each
+  // walker moves <= half the skin by then, plus one tick's motion and pushes (< 0.25 m).
+  constexpr double kCloseMargin = 1.0;
+  close_pairs_.clear();
+  for (const auto& [i, j] : pairs_) {
+    if (WithinOfTouching(i, j, kCloseMargin)) close_pairs_.emplace_back(i, j);
+  }
 }
 
 std::vector<PedestrianState> Crowd::States() const {
@@ -137,7 +144,8 @@ std::vector<PedestrianState> Crowd::States() const {
     const Walker& w = walkers_[i];
     if (!w.active) continue;
     const bool gathering = w.spec.gather.has_value() && !w.leaving;
-    out.push_back({static_cast<int>(i), w.position, w.velocity, w.heading, w.radius, gathering});
+    out.push_back({static_cast<int>(i), w.position, w.velocity, std::atan2(w.facing.y, w.facing.x),
+                   w.radius, gathering});
   }
   return out;
 }

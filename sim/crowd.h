@@ -61,20 +61,21 @@ class Crowd {
     std::size_t next = 0;  // index of the next waypoint
     bool leaving = false;
     bool standing = false;  // at its gather slot, facing the target
-    // Static fixtures near `cache_at`, refreshed when the walker has moved half a metre.
+    // Static shapes near `cache_at`, refreshed when the walker has moved half a metre.
     Vec2 cache_at{1e300, 1e300};
-    std::vector<const b2Fixture*> nearby;
+    std::vector<int> nearby;  // shapes of PhysicsWorld::static_geometry()
     // A lower bound of the distance from the centre to static geometry (m), lowered by every
     // move: the walls are looked up only when it may have fallen below what matters (the
     // obstacle force's reach, or touching).
     double static_gap = 0.0;
-    double heading = 0.0;
+    // The heading is the direction of this vector (atan2 taken only when states are read).
+    Vec2 facing{1.0, 0.0};
   };
   void Schedule(double time);
   // The nearest points of the static fixtures within the obstacle reach + kLookBeyond of `at`
   // into obstacles_ (nearest first), the walker's cache of fixtures refreshed when it has moved
   // away, and its static gap set; returns how far it looked.
-  static constexpr double kLookBeyond = 0.2;
+  static constexpr double kLookBeyond = 0.1;
   double LookAround(const PhysicsWorld& world, Walker& w, Vec2 at);
   Vec2 DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering) const;
   void ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 robot);
@@ -92,10 +93,19 @@ class Crowd {
   // radius plus a skin when the list was made; made again when the walkers change or one has
   // moved half the skin since (a Verlet neighbour list: no pair that can interact is missing).
   void RefreshPairs();
+  // Walkers i and j are within `margin` of touching.
+  bool WithinOfTouching(std::size_t i, std::size_t j, double margin) const {
+    const Vec2 d = walkers_[j].position - walkers_[i].position;
+    const double reach = walkers_[i].radius + walkers_[j].radius + margin;
+    return Dot(d, d) < reach * reach;
+  }
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
   std::vector<std::size_t> paired_;  // the active walkers when the pairs were made
   std::vector<Vec2> paired_at_;      // and where they were
-  std::vector<std::pair<std::size_t, std::size_t>> touching_;  // of pairs_, near contact
+  // Of pairs_, those that may come within the contact margin of touching before the list is made
+  // again (within 0.8 m of touching when it was made).
+  std::vector<std::pair<std::size_t, std::size_t>> close_pairs_;
+  std::vector<std::pair<std::size_t, std::size_t>> touching_;  // of close_pairs_, this tick
   SpatialHash hash_;
   std::vector<std::size_t> near_;
   std::vector<ObstaclePoint> obstacles_;

@@ -1,5 +1,6 @@
 // The crowd's motion over one tick: integration, then contact projection.
 // Source: semi-implicit Euler; Jakobsen (2001) for the contact projection (sim/walker_contacts.h).
+#include <algorithm>
 #include <cmath>
 
 #include "sim/crowd.h"
@@ -17,7 +18,7 @@ void Crowd::Integrate(double dt) {
     if (speed > vmax) v = (vmax / speed) * v;
     w.velocity = v;
     w.position = w.position + dt * v;
-    if (speed > 0.05 && !w.standing) w.heading = std::atan2(v.y, v.x);
+    if (speed > 0.05 && !w.standing) w.facing = v;
   }
 }
 
@@ -27,10 +28,8 @@ void Crowd::ResolveContacts(const PhysicsWorld& world, const CrowdRobot& robot) 
   // margin of touching take part: the passes move a walker by parts of overlaps, centimetres.
   constexpr double kMargin = 0.1;
   touching_.clear();
-  for (const auto& [i, j] : pairs_) {
-    const Vec2 d = walkers_[j].position - walkers_[i].position;
-    const double reach = walkers_[i].radius + walkers_[j].radius + kMargin;
-    if (Dot(d, d) < reach * reach) touching_.emplace_back(i, j);
+  for (const auto& [i, j] : close_pairs_) {
+    if (WithinOfTouching(i, j, kMargin)) touching_.emplace_back(i, j);
   }
   constexpr int kPasses = 4;
   for (int pass = 0; pass < kPasses && !touching_.empty(); ++pass) {
@@ -51,9 +50,15 @@ void Crowd::ResolveContacts(const PhysicsWorld& world, const CrowdRobot& robot) 
   }
   robot_fixtures_.clear();
   Vec2 robot_velocity{};
+  Vec2 robot_lo{1e300, 1e300}, robot_hi{-1e300, -1e300};  // the robot's bounding box
   if (robot.body != nullptr) {
     for (const b2Fixture* f = robot.body->GetFixtureList(); f; f = f->GetNext()) {
       robot_fixtures_.push_back(f);
+      const b2AABB& box = f->GetAABB(0);
+      robot_lo = {std::min<double>(robot_lo.x, box.lowerBound.x),
+                  std::min<double>(robot_lo.y, box.lowerBound.y)};
+      robot_hi = {std::max<double>(robot_hi.x, box.upperBound.x),
+                  std::max<double>(robot_hi.y, box.upperBound.y)};
     }
     const b2Vec2 v = robot.body->GetLinearVelocity();
     robot_velocity = {v.x, v.y};
@@ -70,7 +75,10 @@ void Crowd::ResolveContacts(const PhysicsWorld& world, const CrowdRobot& robot) 
       w.static_gap = 0.0;  // touching after the push; looked up again
     }
     const Vec2 before_robot = d.position;
-    for (int k = 0; k < kPushes && !robot_fixtures_.empty(); ++k) {
+    const bool near_robot =
+        d.position.x + d.radius >= robot_lo.x && d.position.x - d.radius <= robot_hi.x &&
+        d.position.y + d.radius >= robot_lo.y && d.position.y - d.radius <= robot_hi.y;
+    for (int k = 0; k < kPushes && near_robot; ++k) {
       PhysicsWorld::NearbyAmong(robot_fixtures_, d.position, d.radius, obstacles_);
       if (obstacles_.empty() || !PushOutOfObstacle(d, obstacles_.front(), robot_velocity)) break;
     }

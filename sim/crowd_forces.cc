@@ -13,9 +13,9 @@ double Crowd::LookAround(const PhysicsWorld& world, Walker& w, Vec2 at) {
   const double look = spec_.params.obstacle_reach + kLookBeyond;
   if ((at - w.cache_at).Norm() > kSlack) {
     w.cache_at = at;
-    w.nearby = world.StaticFixturesNear(w.cache_at, look + kSlack);
+    world.static_geometry().ShapesNear(w.cache_at, look + kSlack, w.nearby);
   }
-  PhysicsWorld::NearbyAmong(w.nearby, at, look, obstacles_);
+  world.static_geometry().NearbyAmong(w.nearby, at, look, obstacles_);
   w.static_gap = obstacles_.empty() ? look : obstacles_.front().distance;
   return look;
 }
@@ -62,9 +62,12 @@ void Crowd::ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 ro
   }
   // Person-person repulsion, one exponential per pair within the interaction radius, the pairs
   // in the order of a double loop over the walkers (the list holds every pair that near).
+  const double reach2 = p.interaction_radius * p.interaction_radius;
   for (const auto& [i, j] : pairs_) {
     const Walker& a = walkers_[i];
     const Walker& b = walkers_[j];
+    const Vec2 d = a.position - b.position;
+    if (Dot(d, d) > reach2) continue;  // MutualRepulsion's own cut-off, tested here first
     const PairForce f =
         MutualRepulsion({a.position, a.velocity, a.radius}, {b.position, b.velocity, b.radius}, p);
     accel_[i] = accel_[i] + f.on_first;

@@ -43,16 +43,10 @@ void DiscsInView::Build(const std::vector<PedestrianDisc>& discs, const Pose2& l
   }
 }
 
-DiscHit DiscsInView::Nearest(int k, double angle) const {
+DiscHit DiscsInView::Nearest(int k, Vec2 dir) const {
   DiscHit best{std::numeric_limits<double>::infinity(), -1};
-  Vec2 dir{0.0, 0.0};
-  bool have_dir = false;
   for (const Candidate& c : candidates_) {
     if (k < c.first || k > c.last) continue;
-    if (!have_dir) {
-      dir = {std::cos(angle), std::sin(angle)};
-      have_dir = true;
-    }
     // |o + t dir - c|^2 = r^2 with o outside the disc: t = b - sqrt(b^2 - (|m|^2 - r^2)).
     const Vec2 m = c.centre - origin_;
     const double b = Dot(m, dir);

@@ -27,9 +27,9 @@ class DiscsInView {
   // beams (angle_min + k * increment from the laser's heading, k in [0, beams)) each may cross.
   void Build(const std::vector<PedestrianDisc>& discs, const Pose2& laser, double z,
              double max_range, double angle_min, double increment, int beams);
-  // The nearest disc the beam k (heading `angle` in the map frame) enters; a laser inside a disc
-  // does not see that disc.
-  DiscHit Nearest(int k, double angle) const;
+  // The nearest disc the beam k (unit direction `dir` in the map frame) enters; a laser inside a
+  // disc does not see that disc.
+  DiscHit Nearest(int k, Vec2 dir) const;
 
  private:
   struct Candidate {

@@ -25,11 +25,19 @@ SimulatedScan Lrf::Scan(const PhysicsWorld& world, const Pose2& base, const b2Bo
   st.beams = mount_.beams;
   in_view_.Build(people, laser, mount_.height, mount_.range_max, s.angle_min, s.angle_increment,
                  mount_.beams);
+  // The beams' directions in the laser's frame are fixed: computed once, then rotated.
+  if (fan_.size() != s.ranges.size()) {
+    fan_.clear();
+    for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+      fan_.push_back({std::cos(s.BeamAngle(i)), std::sin(s.BeamAngle(i))});
+    }
+  }
+  const double c = std::cos(laser.theta), sn = std::sin(laser.theta);
   double sum = 0.0, min_r = kNoReturn;
   for (std::size_t i = 0; i < s.ranges.size(); ++i) {
-    const double angle = laser.theta + s.BeamAngle(i);
-    RayHit hit = world.RayCast(laser.Translation(), angle, mount_.range_max, mount_.height, self);
-    const DiscHit person = in_view_.Nearest(static_cast<int>(i), angle);
+    const Vec2 dir{c * fan_[i].x - sn * fan_[i].y, sn * fan_[i].x + c * fan_[i].y};
+    RayHit hit = world.RayCast(laser.Translation(), dir, mount_.range_max, mount_.height, self);
+    const DiscHit person = in_view_.Nearest(static_cast<int>(i), dir);
     if (person.range < hit.range && person.range <= mount_.range_max) {
       hit = {person.range, BodyKind::kPedestrian, person.id};
     }

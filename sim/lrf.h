@@ -1,5 +1,5 @@
-// A simulated laser range finder (SICK LMS200-like): height-aware Box2D ray casts and moving
-// pedestrian discs, Gaussian range noise and dropouts, LaserScan semantics. Source: SICK LMS200.
+// A simulated laser range finder (SICK LMS200-like): height-aware casts on the world's geometry
+// and the walkers' discs, Gaussian range noise and dropouts, LaserScan semantics. Source: LMS200.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -38,7 +38,8 @@ class Lrf {
  private:
   LaserMount mount_;
   Rng rng_;
-  DiscsInView in_view_;  // reused by every scan
+  DiscsInView in_view_;    // reused by every scan
+  std::vector<Vec2> fan_;  // unit vectors of the beams in the laser's frame
 };
 
 }  // namespace dsloc

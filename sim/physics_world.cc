@@ -12,68 +12,12 @@ namespace dsloc {
 namespace {
 
 b2Vec2 B2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-Vec2 V(b2Vec2 v) { return {v.x, v.y}; }
-
-Vec2 ClosestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = Dot(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(Dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
-// Nearest point of a fixture's outline to p (world frame), and whether p lies inside.
-ObstaclePoint NearestOnFixture(const b2Fixture* f, Vec2 p) {
-  const b2Transform& xf = f->GetBody()->GetTransform();
-  const b2Shape* s = f->GetShape();
-  ObstaclePoint best{p, std::numeric_limits<double>::infinity()};
-  auto consider = [&](Vec2 q) {
-    const double d = (q - p).Norm();
-    if (d < best.distance) best = {q, d};
-  };
-  switch (s->GetType()) {
-    case b2Shape::e_circle: {
-      const auto* c = static_cast<const b2CircleShape*>(s);
-      const Vec2 centre = V(b2Mul(xf, c->m_p));
-      const Vec2 d = p - centre;
-      const double n = d.Norm();
-      const Vec2 dir = n > 1e-12 ? (1.0 / n) * d : Vec2{1.0, 0.0};
-      best = {centre + c->m_radius * dir, std::max(0.0, n - c->m_radius)};
-      break;
-    }
-    case b2Shape::e_polygon: {
-      const auto* poly = static_cast<const b2PolygonShape*>(s);
-      for (int i = 0; i < poly->m_count; ++i) {
-        const Vec2 a = V(b2Mul(xf, poly->m_vertices[i]));
-        const Vec2 b = V(b2Mul(xf, poly->m_vertices[(i + 1) % poly->m_count]));
-        consider(ClosestOnSegment(p, a, b));
-      }
-      if (const_cast<b2Fixture*>(f)->TestPoint(B2(p))) best.distance = 0.0;
-      break;
-    }
-    case b2Shape::e_chain: {
-      const auto* chain = static_cast<const b2ChainShape*>(s);
-      for (int i = 0; i + 1 < chain->m_count; ++i) {
-        consider(ClosestOnSegment(p, V(b2Mul(xf, chain->m_vertices[i])),
-                                  V(b2Mul(xf, chain->m_vertices[i + 1]))));
-      }
-      break;
-    }
-    case b2Shape::e_edge: {
-      const auto* e = static_cast<const b2EdgeShape*>(s);
-      consider(ClosestOnSegment(p, V(b2Mul(xf, e->m_vertex1)), V(b2Mul(xf, e->m_vertex2))));
-      break;
-    }
-    default:
-      break;
-  }
-  return best;
-}
 
 class ClosestVisibleHit : public b2RayCastCallback {
  public:
   ClosestVisibleHit(double z, const b2Body* ignore) : z_(z), ignore_(ignore) {}
   float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
-    if (f->GetBody() == ignore_) return -1.0f;
+    if (f->GetBody() == ignore_ || f->GetBody()->GetType() == b2_staticBody) return -1.0f;
     const FixtureTag& t = PhysicsWorld::TagOf(f);
     if (!(z_ < t.height)) return -1.0f;
     if (fraction < fraction_) {
@@ -108,30 +52,37 @@ PhysicsWorld::PhysicsWorld(const WorldDescription& d, const std::optional<Occupa
   b2BodyDef def;
   def.type = b2_staticBody;
   ground_ = world_.CreateBody(&def);
-  for (const Wall& w : d.walls) AddWall(w);
+  for (const Wall& w : d.walls) {
+    ++obstacle_;
+    AddWall(w);
+  }
   for (const Box& b : d.boxes) {
+    ++obstacle_;
     AddStaticBox(b.center, b.size.x / 2.0, b.size.y / 2.0, b.angle, b.height);
   }
   for (const Circle& c : d.circles) {
+    ++obstacle_;
     b2CircleShape shape;
     shape.m_p = B2(c.center);
     shape.m_radius = static_cast<float>(c.radius);
     b2FixtureDef fd;
     fd.shape = &shape;
-    fd.userData = Tag({BodyKind::kStatic, -1, c.height});
+    fd.userData = Tag({BodyKind::kStatic, -1, c.height, obstacle_});
     ground_->CreateFixture(&fd);
   }
   for (const Polygon& p : d.polygons) {
+    ++obstacle_;
     std::vector<b2Vec2> v;
     for (Vec2 q : p.vertices) v.push_back(B2(q));
     b2PolygonShape shape;
     shape.Set(v.data(), static_cast<int32>(v.size()));
     b2FixtureDef fd;
     fd.shape = &shape;
-    fd.userData = Tag({BodyKind::kStatic, -1, p.height});
+    fd.userData = Tag({BodyKind::kStatic, -1, p.height, obstacle_});
     ground_->CreateFixture(&fd);
   }
   for (const CurvedWall& a : d.arcs) {
+    ++obstacle_;
     const double span = a.to - a.from;
     const int n = std::max(2, static_cast<int>(std::ceil(span * a.radius / 0.15)));
     for (int i = 0; i < n; ++i) {
@@ -145,6 +96,13 @@ PhysicsWorld::PhysicsWorld(const WorldDescription& d, const std::optional<Occupa
     }
   }
   if (bitmap) AddBitmap(*bitmap, d.bitmap_height);
+  try {
+    static_ = std::make_unique<StaticGeometry>(*ground_, [](const b2Fixture* f) {
+      return StaticGeometry::Tag{TagOf(f).height, TagOf(f).obstacle};
+    });
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("world '" + d.name + "': " + e.what());
+  }
 }
 
 void PhysicsWorld::AddStaticBox(Vec2 center, double hx, double hy, double angle, double height) {
@@ -153,7 +111,7 @@ void PhysicsWorld::AddStaticBox(Vec2 center, double hx, double hy, double angle,
                  static_cast<float>(angle));
   b2FixtureDef fd;
   fd.shape = &shape;
-  fd.userData = Tag({BodyKind::kStatic, -1, height});
+  fd.userData = Tag({BodyKind::kStatic, -1, height, obstacle_});
   ground_->CreateFixture(&fd);
 }
 
@@ -192,11 +150,12 @@ void PhysicsWorld::AddBitmap(const OccupancyGrid& grid, double height) {
   };
   const double r = grid.resolution();
   const auto add_edge = [&](Vec2 a, Vec2 b) {
+    ++obstacle_;
     b2EdgeShape edge;
     edge.SetTwoSided(B2(grid.LocalToWorld(r * a)), B2(grid.LocalToWorld(r * b)));
     b2FixtureDef fd;
     fd.shape = &edge;
-    fd.userData = Tag({BodyKind::kStatic, -1, height});
+    fd.userData = Tag({BodyKind::kStatic, -1, height, obstacle_});
     ground_->CreateFixture(&fd);
   };
   for (int y = 0; y <= grid.height(); ++y) {  // horizontal borders below row y
@@ -279,63 +238,33 @@ void PhysicsWorld::Step(double dt) {
 
 RayHit PhysicsWorld::RayCast(Vec2 origin, double angle, double max_range, double z,
                              const b2Body* ignore) const {
-  ClosestVisibleHit cb(z, ignore);
-  const Vec2 end = origin + max_range * Vec2{std::cos(angle), std::sin(angle)};
-  world_.RayCast(&cb, B2(origin), B2(end));
-  if (cb.tag_ == nullptr) return {std::numeric_limits<double>::infinity(), BodyKind::kStatic, -1};
-  return {static_cast<double>(cb.fraction_) * max_range, cb.tag_->kind, cb.tag_->owner};
+  return RayCast(origin, Vec2{std::cos(angle), std::sin(angle)}, max_range, z, ignore);
 }
 
-std::vector<const b2Fixture*> PhysicsWorld::StaticFixturesNear(Vec2 p, double radius) const {
-  struct Query : b2QueryCallback {
-    std::vector<const b2Fixture*> found;
-    bool ReportFixture(b2Fixture* f) override {
-      if (f->GetBody()->GetType() == b2_staticBody) found.push_back(f);
-      return true;
+RayHit PhysicsWorld::RayCast(Vec2 origin, Vec2 dir, double max_range, double z,
+                             const b2Body* ignore) const {
+  const double wall = static_->RayCast(origin, dir, max_range, z);
+  RayHit hit{wall, BodyKind::kStatic, -1};
+  // Bodies other than the ground and the one ignored: Box2D, up to the wall.
+  const int others = world_.GetBodyCount() - 1 - (ignore != nullptr ? 1 : 0);
+  if (others > 0) {
+    const double reach = std::isinf(wall) ? max_range : wall;
+    ClosestVisibleHit cb(z, ignore);
+    world_.RayCast(&cb, B2(origin), B2(origin + reach * dir));
+    if (cb.tag_ != nullptr) {
+      const double range = static_cast<double>(cb.fraction_) * reach;
+      if (range < hit.range) hit = {range, cb.tag_->kind, cb.tag_->owner};
     }
-  } q;
-  b2AABB box;
-  box.lowerBound = B2({p.x - radius, p.y - radius});
-  box.upperBound = B2({p.x + radius, p.y + radius});
-  world_.QueryAABB(&q, box);
-  return q.found;
-}
-
-std::vector<ObstaclePoint> PhysicsWorld::NearbyAmong(
-    const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius) {
-  std::vector<ObstaclePoint> out;
-  NearbyAmong(candidates, p, radius, out);
-  return out;
-}
-
-void PhysicsWorld::NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p,
-                               double radius, std::vector<ObstaclePoint>& out) {
-  out.clear();
-  for (const b2Fixture* f : candidates) {
-    // Cheap reject: the fixture's bounding box is farther than `radius`.
-    const b2AABB& box = f->GetAABB(0);
-    const double dx = std::max(0.0, std::max(box.lowerBound.x - p.x, p.x - box.upperBound.x));
-    const double dy = std::max(0.0, std::max(box.lowerBound.y - p.y, p.y - box.upperBound.y));
-    if (f->GetShape()->GetChildCount() == 1 && dx * dx + dy * dy > radius * radius) continue;
-    const ObstaclePoint o = NearestOnFixture(f, p);
-    if (o.distance <= radius) out.push_back(o);
   }
-  // Nearest first (ties by point): an insertion sort, the lists being a handful long.
-  const auto before = [](const ObstaclePoint& a, const ObstaclePoint& b) {
-    return a.distance < b.distance ||
-           (a.distance == b.distance &&
-            (a.point.x < b.point.x || (a.point.x == b.point.x && a.point.y < b.point.y)));
-  };
-  for (std::size_t i = 1; i < out.size(); ++i) {
-    const ObstaclePoint o = out[i];
-    std::size_t j = i;
-    for (; j > 0 && before(o, out[j - 1]); --j) out[j] = out[j - 1];
-    out[j] = o;
-  }
+  return hit;
 }
 
 std::vector<ObstaclePoint> PhysicsWorld::NearbyStatic(Vec2 p, double radius) const {
-  return NearbyAmong(StaticFixturesNear(p, radius), p, radius);
+  std::vector<int> shapes;
+  static_->ShapesNear(p, radius, shapes);
+  std::vector<ObstaclePoint> out;
+  static_->NearbyAmong(shapes, p, radius, out);
+  return out;
 }
 
 Bounds PhysicsWorld::StaticBounds() const {
@@ -350,54 +279,6 @@ Bounds PhysicsWorld::StaticBounds() const {
     }
   }
   return b;
-}
-
-OccupancyGrid PhysicsWorld::Rasterize(double resolution, double margin) const {
-  const Bounds b = StaticBounds();
-  const Pose2 origin{b.min.x - margin, b.min.y - margin, 0.0};
-  const double wd = std::ceil((b.max.x - b.min.x + 2 * margin) / resolution);
-  const double hd = std::ceil((b.max.y - b.min.y + 2 * margin) / resolution);
-  const std::string too_big = GridSizeProblem(wd, hd);
-  if (!too_big.empty()) {
-    throw std::invalid_argument("the world rasterised at " + std::to_string(resolution) +
-                                " m: " + too_big);
-  }
-  const int w = static_cast<int>(wd);
-  const int h = static_cast<int>(hd);
-  OccupancyGrid grid(w, h, resolution, origin, Cell::kFree);
-  // A cell is occupied when its centre lies inside (or within half a cell of) static geometry.
-  const double half = resolution / 2.0;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const Vec2 c = grid.CellCenter({x, y});
-      struct Hit : b2QueryCallback {
-        Vec2 p;
-        double half;
-        bool occupied = false;
-        bool ReportFixture(b2Fixture* f) override {
-          if (f->GetBody()->GetType() != b2_staticBody) return true;
-          const b2Shape::Type t = f->GetShape()->GetType();
-          const bool solid = t == b2Shape::e_circle || t == b2Shape::e_polygon;
-          const ObstaclePoint o = NearestOnFixture(f, p);
-          // Solid shapes: centre inside; outlines (chains): the line passes through the cell.
-          if ((solid && o.distance == 0.0) ||
-              (std::abs(o.point.x - p.x) <= half && std::abs(o.point.y - p.y) <= half)) {
-            occupied = true;
-            return false;
-          }
-          return true;
-        }
-      } hit;
-      hit.p = c;
-      hit.half = half;
-      b2AABB box;
-      box.lowerBound = B2({c.x - half, c.y - half});
-      box.upperBound = B2({c.x + half, c.y + half});
-      world_.QueryAABB(&hit, box);
-      if (hit.occupied) grid.Set({x, y}, Cell::kOccupied);
-    }
-  }
-  return grid;
 }
 
 }  // namespace dsloc

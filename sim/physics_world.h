@@ -1,5 +1,5 @@
-// The Box2D 2.4 world: static geometry from a WorldDescription, dynamic bodies for robots and
-// pedestrians, height-aware ray casts for lasers, and nearest-obstacle queries for walkers.
+// The Box2D 2.4 world: static geometry from a WorldDescription, dynamic bodies for robots,
+// height-aware ray casts for lasers, and nearest-obstacle queries for walkers.
 // Source: Box2D 2.4 manual (b2World, b2Body, b2Fixture, RayCast, QueryAABB).
 #pragma once
 
@@ -12,6 +12,7 @@
 
 #include "core/common/pose2.h"
 #include "core/map/occupancy_grid.h"
+#include "sim/static_geometry.h"
 #include "sim/world_description.h"
 
 namespace dsloc {
@@ -23,17 +24,15 @@ struct FixtureTag {
   BodyKind kind = BodyKind::kStatic;
   int owner = -1;       // robot or pedestrian id; -1 for static geometry
   double height = 2.5;  // m; a laser mounted at z sees this fixture when z < height
+  // Static geometry: the world element (wall, box, arc, ...) the fixture is a piece of; a
+  // bitmap's edges are each an element of their own. Walkers feel one force per element.
+  int obstacle = -1;
 };
 
 struct RayHit {
   double range;  // m, +inf when nothing within max_range
   BodyKind kind;
   int owner;
-};
-
-struct ObstaclePoint {
-  Vec2 point;       // nearest point on the obstacle's outline
-  double distance;  // m from the query point (0 when inside)
 };
 
 // World bounds of all static geometry.
@@ -57,19 +56,24 @@ class PhysicsWorld {
   // Fixed-step integration with fixed solver iterations (deterministic).
   void Step(double dt);
 
-  // The nearest fixture along the ray that a laser at height z sees, ignoring body `ignore`.
+  // The nearest fixture along the ray that a laser at height z sees, ignoring body `ignore`:
+  // static geometry through static_geometry(), other bodies through Box2D.
   RayHit RayCast(Vec2 origin, double angle, double max_range, double z, const b2Body* ignore) const;
+  // The same along a unit direction.
+  RayHit RayCast(Vec2 origin, Vec2 dir, double max_range, double z, const b2Body* ignore) const;
 
   // Nearest points on static geometry within `radius` of p (one per fixture, sorted by distance).
   std::vector<ObstaclePoint> NearbyStatic(Vec2 p, double radius) const;
+  // The static fixtures as exact primitives (laser casts and walkers' nearest points use them).
+  const StaticGeometry& static_geometry() const { return *static_; }
   // The same restricted to `candidates` (a superset found earlier with StaticFixturesNear).
   static std::vector<ObstaclePoint> NearbyAmong(const std::vector<const b2Fixture*>& candidates,
                                                 Vec2 p, double radius);
+  // The nearest point of one fixture's outline to p (world frame; distance 0 inside a solid).
+  static ObstaclePoint NearestOnFixture(const b2Fixture* f, Vec2 p);
   // The same into `out` (cleared first), so a caller that keeps `out` allocates nothing.
   static void NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius,
                           std::vector<ObstaclePoint>& out);
-  // Static fixtures whose bounding boxes come within `radius` of p, in tree order.
-  std::vector<const b2Fixture*> StaticFixturesNear(Vec2 p, double radius) const;
 
   // Marks every cell that static geometry covers as occupied, the rest free.
   OccupancyGrid Rasterize(double resolution, double margin) const;
@@ -86,7 +90,9 @@ class PhysicsWorld {
 
   b2World world_;
   b2Body* ground_ = nullptr;
-  std::deque<FixtureTag> tags_;  // stable addresses; index order = creation order
+  int obstacle_ = -1;                       // the element whose fixtures are being added
+  std::unique_ptr<StaticGeometry> static_;  // of ground_'s fixtures, made once they are all in
+  std::deque<FixtureTag> tags_;             // stable addresses; index order = creation order
 };
 
 }  // namespace dsloc

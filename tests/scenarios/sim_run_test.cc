@@ -37,7 +37,7 @@ TEST(SimRun, DifferentSeedsDiffer) {
 // hash came to cover every tick's state.)
 TEST(SimRun, GoldenTraceHash) {
   const SimRunSummary r = RunSim(HallWalk(10.0));
-  EXPECT_EQ(HexDigest(r.trace_hash), "677fc81d3998d7a7")
+  EXPECT_EQ(HexDigest(r.trace_hash), "deaa4e4558923e42")
       << "trace hash is " << HexDigest(r.trace_hash);
 }
 

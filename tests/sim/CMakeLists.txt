@@ -6,6 +6,7 @@ dsloc_add_test(dsloc_sim_tests SANITIZE
     physics_world_test.cc
     robot_body_test.cc
     spatial_hash_test.cc
+    static_geometry_test.cc
     trace_diff_test.cc
     trace_format_test.cc
     walker_contacts_test.cc

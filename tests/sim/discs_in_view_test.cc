@@ -44,7 +44,7 @@ TEST(DiscsInView, AgreesWithBox2DCirclesOnEveryBeam) {
       for (int k = 0; k < beams; ++k) {
         const double angle = laser.theta - fov / 2.0 + k * inc;
         const double expected = Box2DRange(world, laser.Translation(), angle, 6.0);
-        const DiscHit got = view.Nearest(k, angle);
+        const DiscHit got = view.Nearest(k, {std::cos(angle), std::sin(angle)});
         if (std::isinf(expected)) {
           EXPECT_FALSE(got.range <= 6.0) << "scene " << scene << " beam " << k;
         } else {
@@ -66,8 +66,8 @@ TEST(DiscsInView, IgnoresDiscsBelowTheLaserOutOfReachOrAroundIt) {
       {{0.0, 3.0}, 0.3, 1.7, 4}};  // straight left
   DiscsInView view;
   view.Build(people, {0.0, 0.0, 0.0}, 0.3, 8.0, -kPi / 2, kPi / 180, 181);
-  EXPECT_TRUE(std::isinf(view.Nearest(90, 0.0).range));  // ahead: only the hidden three
-  const DiscHit left = view.Nearest(180, kPi / 2);
+  EXPECT_TRUE(std::isinf(view.Nearest(90, {1.0, 0.0}).range));  // ahead: only the hidden three
+  const DiscHit left = view.Nearest(180, {0.0, 1.0});
   EXPECT_NEAR(left.range, 2.7, 1e-12);
   EXPECT_EQ(left.id, 4);
 }

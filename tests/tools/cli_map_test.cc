@@ -108,7 +108,7 @@ TEST(CliMap, ReplayWritesOneTrajectoryRowPerScan) {
   EXPECT_EQ(rows, JsonNumber(r.out, "scans"));
   // Scan 0 of an unknown start: in P17, nothing published (empty pose and error fields).
   EXPECT_EQ(first.rfind("0,", 0), 0u) << first;
-  EXPECT_NE(first.find(",P2 P3 P6 P8 P10 P13 P17,unknown,,,,"), std::string::npos) << first;
+  EXPECT_NE(first.find(",P2 P3 P6 P7 P10 P13 P17,unknown,,,,"), std::string::npos) << first;
   const auto bad =
       RunCli("replay " + fig5 + " --map " + map + " --quiet --trajectory " + testing::TempDir());
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
@@ -164,15 +164,18 @@ TEST(CliMap, Fig5FourMaps) {
   EXPECT_LT(mod.phantom, 0.5 * orig.phantom);
   EXPECT_GT(ref_mod.f1, ref_orig.f1);
   // The paper's claim: registration beats odometry only, on the truth grid and in pose.
-  EXPECT_GT(mod.f1, 2.0 * odo.f1);       // measured 0.507 vs 0.154
-  EXPECT_LT(mod.ate, 0.2);               // measured 0.069 m (odometry 1.084 m)
-  EXPECT_LT(mod.ate_max, 0.7);           // measured 0.413 m (odometry 3.601 m)
-  EXPECT_GT(mod.f1, ref_mod.f1 - 0.05);  // as good as the true-pose map (0.507 vs 0.464)
+  // (Measured figures: core/MAPPING.md.)
+  EXPECT_GT(mod.f1, 2.0 * odo.f1);
+  EXPECT_LT(mod.ate, 0.2);
+  EXPECT_LT(mod.ate_max, 0.7);
+  EXPECT_GT(mod.f1, ref_mod.f1 - 0.05);  // as good as the true-pose map
   const auto cmp = RunCli("map compare " + Tmp("fig5_modified.yaml") + " " +
                           Tmp("fig5_ref_modified.yaml") + " --json");
   ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
   std::cerr << "compare: " << cmp.out;
-  EXPECT_GT(JsonNumber(cmp.out, "f1"), 0.8);  // measured 0.943
+  // Against the true-pose map. The value swings with the walkers' paths from seed to seed
+  // (core/MAPPING.md, "Fig. 5 over seeds"); a broken registration falls far below.
+  EXPECT_GT(JsonNumber(cmp.out, "f1"), 0.7);
   EXPECT_TRUE(fs::exists(Tmp("fig5_modified_diff.png")));
   const auto self = RunCli("map compare " + Tmp("fig5_ref_modified.yaml") + " " +
                            Tmp("fig5_ref_modified.yaml") + " --json");

@@ -71,21 +71,21 @@ TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
-    Golden{"paper/fig6_global_to_local.yaml", 1, "bf4f6c9257343675"},
-    Golden{"paper/fig6_global_to_local.yaml", 2, "fa327f6e0945f189"},
-    Golden{"paper/fig6_global_to_local.yaml", 3, "d5afc63952295832"},
-    Golden{"paper/fig8_crowd.yaml", 1, "9e62aa74fc426544"},
-    Golden{"paper/fig8_crowd.yaml", 2, "d81716c402d5d28e"},
-    Golden{"paper/fig8_crowd.yaml", 3, "3706e7339266891f"},
-    Golden{"paper/kidnapped.yaml", 1, "0d3fb81c152a530a"},
-    Golden{"paper/kidnapped.yaml", 2, "37c6cc47d0145819"},
-    Golden{"paper/kidnapped.yaml", 3, "3acb5545c8936be6"},
-    Golden{"paper/polygonal_office.yaml", 1, "fd9a04d7a3d3ed28"},
-    Golden{"paper/polygonal_office.yaml", 2, "8a270d1c16e7d988"},
-    Golden{"paper/polygonal_office.yaml", 3, "a2da94fb81805bed"},
-    Golden{"paper/psr2_delivery.yaml", 1, "50a2ffe0b2db4dc0"},
-    Golden{"paper/psr2_delivery.yaml", 2, "4268b38b169611ee"},
-    Golden{"paper/psr2_delivery.yaml", 3, "105c8489de959026"}));
+    Golden{"paper/fig6_global_to_local.yaml", 1, "d81782452829a93d"},
+    Golden{"paper/fig6_global_to_local.yaml", 2, "fb6030cd909e1e80"},
+    Golden{"paper/fig6_global_to_local.yaml", 3, "a054f6978175638e"},
+    Golden{"paper/fig8_crowd.yaml", 1, "8d4fe9d78ba1dabd"},
+    Golden{"paper/fig8_crowd.yaml", 2, "dd2fd8a781aab608"},
+    Golden{"paper/fig8_crowd.yaml", 3, "216ed053fc2d766c"},
+    Golden{"paper/kidnapped.yaml", 1, "05501c3ad3bee408"},
+    Golden{"paper/kidnapped.yaml", 2, "ce73c8933294ee18"},
+    Golden{"paper/kidnapped.yaml", 3, "af88a80b668c9a2d"},
+    Golden{"paper/polygonal_office.yaml", 1, "4ce1cf24f6743f4d"},
+    Golden{"paper/polygonal_office.yaml", 2, "14ca1a92260aad0e"},
+    Golden{"paper/polygonal_office.yaml", 3, "94eed2f6a4120f45"},
+    Golden{"paper/psr2_delivery.yaml", 1, "c4d2f774f02054d3"},
+    Golden{"paper/psr2_delivery.yaml", 2, "743c163198d67d25"},
+    Golden{"paper/psr2_delivery.yaml", 3, "9afa3c853a4fc45a"}));
 // clang-format on
 
 class SimGolden : public ::testing::TestWithParam<Golden> {};
@@ -100,12 +100,12 @@ TEST_P(SimGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Sim, SimGolden, ::testing::Values(
-    Golden{"examples/hall_walk.yaml", 1, "98e13753c21363fb"},
-    Golden{"examples/hall_walk.yaml", 2, "fc10ee6afcf664fa"},
-    Golden{"examples/hall_walk.yaml", 3, "bae5ac37c0d6298c"},
-    Golden{"mapping/fig5_map_building.yaml", 1, "9fdf72840bcd2e4d"},
-    Golden{"mapping/fig5_map_building.yaml", 2, "c3ccea3881ff900d"},
-    Golden{"mapping/fig5_map_building.yaml", 3, "df46fbd8e6dd5d7a"}));
+    Golden{"examples/hall_walk.yaml", 1, "9350f520c3f703ee"},
+    Golden{"examples/hall_walk.yaml", 2, "b7a53b333ed4b2ae"},
+    Golden{"examples/hall_walk.yaml", 3, "5c4261303e0c9ab3"},
+    Golden{"mapping/fig5_map_building.yaml", 1, "84d96af15044c349"},
+    Golden{"mapping/fig5_map_building.yaml", 2, "045cd22de5525ae0"},
+    Golden{"mapping/fig5_map_building.yaml", 3, "5ffb0030387f7777"}));
 // clang-format on
 
 // The Fig. 5 map built by scan registration (and from odometry alone): the PGM's bytes.
@@ -115,8 +115,8 @@ TEST(MapBuildGolden, Fig5MapsArePinned) {
   ASSERT_EQ(RunCli("map build " + in + " -o " + dir + "golden_reg.yaml").exit_code, 0);
   ASSERT_EQ(
       RunCli("map build " + in + " --no-registration -o " + dir + "golden_odo.yaml").exit_code, 0);
-  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "18daac17aeae4aba");
-  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "a810ba107020442e");
+  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_reg.pgm")), "34625695a1aad30c");
+  EXPECT_EQ(Fingerprint(ReadFile(dir + "golden_odo.pgm")), "0185a024e96dfd76");
 }
 
 // Replay of the simulated Fig. 5 run on its reference map with the CARMEN settings: the marking
@@ -146,9 +146,9 @@ TEST_P(ReplayGolden, TimelineIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Replay, ReplayGolden, ::testing::Values(
-    Golden{"replay/carmen_logs.yaml", 1, "7aa258f920f73077"},
-    Golden{"replay/carmen_logs.yaml", 2, "43bebc6cbff13865"},
-    Golden{"replay/carmen_logs.yaml", 3, "d00981bb891088d8"}));
+    Golden{"replay/carmen_logs.yaml", 1, "653add620c94699c"},
+    Golden{"replay/carmen_logs.yaml", 2, "1e3a87ad67cc53f9"},
+    Golden{"replay/carmen_logs.yaml", 3, "5aab53f0d5a33a86"}));
 // clang-format on
 
 }  // namespace
