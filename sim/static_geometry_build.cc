@@ -69,6 +69,11 @@ void StaticGeometry::AddFixture(const b2Shape& shape, Tag tag) {
       return;
   }
   if (points.empty()) return;
+  for (const Vec2 q : points) {
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
+      throw std::invalid_argument("a static shape with a non-finite coordinate");
+    }
+  }
   s.lo = s.hi = points.front();
   for (const Vec2 q : points) {
     s.lo = {std::min(s.lo.x, q.x), std::min(s.lo.y, q.y)};

@@ -99,7 +99,12 @@ WorldDescription LoadWorld(const std::string& path) {
     const auto pts = m.Points("boundary", 3);
     const double t = m.NumberOr("boundary_thickness", 0.2, Range::Positive());
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      w.walls.push_back({pts[i], pts[(i + 1) % pts.size()], t, 2.5, {}});
+      const Vec2 a = pts[i], b = pts[(i + 1) % pts.size()];
+      if (!((b - a).Norm() > 0.0)) {
+        m.Fail("boundary", "a polygon without repeated consecutive points (point " +
+                               std::to_string(i) + " repeats the next)");
+      }
+      w.walls.push_back({a, b, t, 2.5, {}});
     }
   } else {
     m.NumberOr("boundary_thickness", 0.2, Range::Positive());

@@ -57,6 +57,9 @@ TEST(WorldYaml, RejectsUnknownKeysBadValuesAndDoorsOffTheWall) {
               HasSubstr("a world needs walls"));
   EXPECT_THAT(ErrorLoading(Write("w5.yaml", "name: x\nwalls: [{from: [0, 0], to: [0, 0]}]\n")),
               HasSubstr("walls[0].to: expected a point different from 'from'"));
+  EXPECT_THAT(
+      ErrorLoading(Write("w6.yaml", "name: x\nboundary: [[11, 0], [10, 8], [0, 8], [0, 8]]\n")),
+      HasSubstr("boundary: expected a polygon without repeated consecutive points (point 2"));
   EXPECT_THAT(ErrorLoading("/missing/world.yaml"), HasSubstr("/missing/world.yaml: cannot open"));
 }
 
@@ -70,8 +73,7 @@ TEST(WorldYaml, BitmapWorldResolvesItsMapBesideTheFile) {
   EXPECT_EQ(w.bitmap_yaml, dir + "tiny_map.yaml");
   const OccupancyGrid back = LoadMapServerMap(w.bitmap_yaml);
   PhysicsWorld world(w, back);
-  EXPECT_NEAR(world.RayCast({1.0, 1.0}, -std::numbers::pi / 2, 5.0, 0.3, nullptr).range, 0.9,
-              1e-4);
+  EXPECT_NEAR(world.RayCast({1.0, 1.0}, -std::numbers::pi / 2, 5.0, 0.3, nullptr).range, 0.9, 1e-4);
 }
 
 TEST(WorldYaml, MalformedBitmapMapIsRejected) {
