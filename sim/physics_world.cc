@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/io/input_error.h"
+
 namespace dsloc {
 namespace {
 
@@ -101,7 +103,8 @@ PhysicsWorld::PhysicsWorld(const WorldDescription& d, const std::optional<Occupa
       return StaticGeometry::Tag{TagOf(f).height, TagOf(f).obstacle};
     });
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("world '" + d.name + "': " + e.what());
+    // A world its lasers cannot be cast in is bad input, named as such (exit 2 in the CLI).
+    throw InputError("world '" + d.name + "': " + e.what());
   }
 }
 

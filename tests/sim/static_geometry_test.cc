@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/common/random.h"
+#include "core/io/input_error.h"
 #include "core/map/occupancy_grid.h"
 #include "sim/physics_world.h"
 #include "tests/sim/test_worlds.h"
@@ -106,7 +107,7 @@ TEST(StaticGeometry, RefusesAWorldBeyondTheGridCap) {
   try {
     const PhysicsWorld world(w);
     FAIL() << "accepted";
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("world 'huge'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("grid entries"), std::string::npos) << e.what();
   }
