@@ -14,7 +14,6 @@
 #include "sim/discs_in_view.h"
 #include "sim/physics_world.h"
 #include "sim/spatial_hash.h"
-#include "sim/walker_contacts.h"
 
 namespace dsloc {
 
@@ -74,9 +73,9 @@ class Crowd {
   void Schedule(double time);
   // The nearest points of the static fixtures within the obstacle reach + kLookBeyond of `at`
   // into obstacles_ (nearest first), the walker's cache of fixtures refreshed when it has moved
-  // away, and its static gap set; returns how far it looked.
+  // away, and its static gap set.
   static constexpr double kLookBeyond = 0.1;
-  double LookAround(const PhysicsWorld& world, Walker& w, Vec2 at);
+  void LookAround(const PhysicsWorld& world, Walker& w, Vec2 at);
   Vec2 DesiredVelocity(Walker& w, double time, Vec2 robot, bool& gathering) const;
   void ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 robot);
   void Integrate(double dt);
@@ -103,7 +102,7 @@ class Crowd {
   std::vector<std::size_t> paired_;  // the active walkers when the pairs were made
   std::vector<Vec2> paired_at_;      // and where they were
   // Of pairs_, those that may come within the contact margin of touching before the list is made
-  // again (within 0.8 m of touching when it was made).
+  // again (within 1 m of touching when it was made).
   std::vector<std::pair<std::size_t, std::size_t>> close_pairs_;
   std::vector<std::pair<std::size_t, std::size_t>> touching_;  // of close_pairs_, this tick
   SpatialHash hash_;

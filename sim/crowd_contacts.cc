@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/crowd.h"
+#include "sim/walker_contacts.h"
 
 namespace dsloc {
 

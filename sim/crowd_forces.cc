@@ -6,7 +6,7 @@
 
 namespace dsloc {
 
-double Crowd::LookAround(const PhysicsWorld& world, Walker& w, Vec2 at) {
+void Crowd::LookAround(const PhysicsWorld& world, Walker& w, Vec2 at) {
   // The cache holds every fixture within kSlack + kLook of the walker while it stays within
   // kSlack of where the cache was made.
   constexpr double kSlack = 0.5;
@@ -17,7 +17,6 @@ double Crowd::LookAround(const PhysicsWorld& world, Walker& w, Vec2 at) {
   }
   world.static_geometry().NearbyAmong(w.nearby, at, look, obstacles_);
   w.static_gap = obstacles_.empty() ? look : obstacles_.front().distance;
-  return look;
 }
 
 void Crowd::ComputeAccelerations(const PhysicsWorld& world, double time, Vec2 robot) {

@@ -61,13 +61,6 @@ ObstaclePoint PhysicsWorld::NearestOnFixture(const b2Fixture* f, Vec2 p) {
   return best;
 }
 
-std::vector<ObstaclePoint> PhysicsWorld::NearbyAmong(
-    const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius) {
-  std::vector<ObstaclePoint> out;
-  NearbyAmong(candidates, p, radius, out);
-  return out;
-}
-
 void PhysicsWorld::NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p,
                                double radius, std::vector<ObstaclePoint>& out) {
   out.clear();

@@ -66,12 +66,10 @@ class PhysicsWorld {
   std::vector<ObstaclePoint> NearbyStatic(Vec2 p, double radius) const;
   // The static fixtures as exact primitives (laser casts and walkers' nearest points use them).
   const StaticGeometry& static_geometry() const { return *static_; }
-  // The same restricted to `candidates` (a superset found earlier with StaticFixturesNear).
-  static std::vector<ObstaclePoint> NearbyAmong(const std::vector<const b2Fixture*>& candidates,
-                                                Vec2 p, double radius);
   // The nearest point of one fixture's outline to p (world frame; distance 0 inside a solid).
   static ObstaclePoint NearestOnFixture(const b2Fixture* f, Vec2 p);
-  // The same into `out` (cleared first), so a caller that keeps `out` allocates nothing.
+  // The nearest points of any bodies' `candidates` within `radius` of p (one per fixture,
+  // nearest first) into `out` (cleared first, so a caller that keeps it allocates nothing).
   static void NearbyAmong(const std::vector<const b2Fixture*>& candidates, Vec2 p, double radius,
                           std::vector<ObstaclePoint>& out);
 

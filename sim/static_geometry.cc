@@ -38,6 +38,12 @@ void SortNearestFirst(std::vector<ObstaclePoint>& points) {
   }
 }
 
+double StaticGeometry::BoxDistance2(const Shape& s, Vec2 p) {
+  const double ex = std::max(0.0, std::max(s.lo.x - p.x, p.x - s.hi.x));
+  const double ey = std::max(0.0, std::max(s.lo.y - p.y, p.y - s.hi.y));
+  return ex * ex + ey * ey;
+}
+
 double StaticGeometry::Enter(int item, Vec2 o, Vec2 d) const {
   if (item < 0) {  // circle: seen only from outside
     const Shape& c = shapes_[static_cast<std::size_t>(~item)];
@@ -161,10 +167,8 @@ void StaticGeometry::ShapesNear(Vec2 p, double radius, std::vector<int>& out) co
   out.erase(std::unique(out.begin(), out.end()), out.end());
   out.erase(std::remove_if(out.begin(), out.end(),
                            [&](int id) {
-                             const Shape& s = shapes_[static_cast<std::size_t>(id)];
-                             const double ex = std::max(0.0, std::max(s.lo.x - p.x, p.x - s.hi.x));
-                             const double ey = std::max(0.0, std::max(s.lo.y - p.y, p.y - s.hi.y));
-                             return ex * ex + ey * ey > radius * radius;
+                             return BoxDistance2(shapes_[static_cast<std::size_t>(id)], p) >
+                                    radius * radius;
                            }),
             out.end());
 }
@@ -184,9 +188,7 @@ void StaticGeometry::NearbyAmong(const std::vector<int>& shapes, Vec2 p, double 
   first.clear();
   for (const int id : shapes) {
     const Shape& s = shapes_[static_cast<std::size_t>(id)];
-    const double ex = std::max(0.0, std::max(s.lo.x - p.x, p.x - s.hi.x));
-    const double ey = std::max(0.0, std::max(s.lo.y - p.y, p.y - s.hi.y));
-    const double box2 = ex * ex + ey * ey;
+    const double box2 = BoxDistance2(s, p);
     if (box2 > radius * radius) continue;
     // An obstacle's pieces have consecutive ids (PhysicsWorld adds them one element at a time)
     // and `shapes` ascends: a piece of the same obstacle as the last slot's joins it.

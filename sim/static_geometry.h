@@ -86,6 +86,8 @@ class StaticGeometry {
   void AddFixture(const b2Shape& shape, Tag tag);
   void BuildGrid();
   ObstaclePoint Nearest(const Shape& s, Vec2 p) const;
+  // The squared distance from p to the shape's bounding box (0 inside it).
+  static double BoxDistance2(const Shape& s, Vec2 p);
   // Ray parameter of the item's entry, +inf if missed; item >= 0 a segment, < 0 circle ~item.
   double Enter(int item, Vec2 o, Vec2 d) const;
 
