@@ -12,6 +12,7 @@
 #include "core/common/laser_scan.h"
 #include "core/map/distance_field.h"
 #include "core/raycast/internal/grid_walk.h"
+#include "core/raycast/internal/range_image_common.h"
 #include "core/raycast/internal/range_image_lattice.h"
 
 namespace dsloc {
@@ -21,6 +22,8 @@ using raycast_internal::FloorToLong;
 using raycast_internal::kMiss;
 using raycast_internal::kSelf;
 using raycast_internal::kYAxis;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 inline RangeImageRayCaster::Hit RangeImageRayCaster::Candidate(std::uint16_t e,
                                                                const Ray& r) const {
@@ -80,10 +83,6 @@ double RangeImageRayCaster::RangeCells(const Ray& r, const Rows& rows, double bi
       if (!seen) faces[n++] = e;
     }
   }
-  // Every stored ray leaves the grid: an obstacle between them would go unseen, so walk the
-  // whole ray (never happens inside a closed hall).
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (n == 0) return Dda(r, 0.0, kInf);
   double best = kInf, nearest_failed = kInf;
   for (int m = 0; m < n; ++m) {
     // An accepted candidate is a true entry of the real ray into an occupied cell, so the
@@ -95,12 +94,18 @@ double RangeImageRayCaster::RangeCells(const Ray& r, const Rows& rows, double bi
       nearest_failed = std::min(nearest_failed, h.t);
     }
   }
-  if (best == kInf && nearest_failed == kInf) return Dda(r, 0.0, kInf);  // nothing ahead
-  if (nearest_failed >= best) return best;
+  return Settle(r, best, nearest_failed);
+}
+
+double RangeImageRayCaster::Settle(const Ray& r, double best, double rejected) const {
+  // No face ahead (also: every stored ray leaves the grid, so an obstacle between them would go
+  // unseen; never inside a closed hall): walk the whole ray.
+  if (best == kInf && rejected == kInf) return Dda(r, 0.0, kInf);
+  if (rejected >= best) return best;
   // A stored ray saw a wall edge before the accepted face (or no face was accepted): walk the
   // cells exactly around that edge, from two cells before it to three cells after.
-  const double t0 = std::max(0.0, nearest_failed - 2.0);
-  return std::min(best, Dda(r, t0, best < kInf ? nearest_failed + 3.0 : kInf));
+  const double t0 = std::max(0.0, rejected - 2.0);
+  return std::min(best, Dda(r, t0, best < kInf ? rejected + 3.0 : kInf));
 }
 
 RangeImageRayCaster::Rows RangeImageRayCaster::RowsAt(Vec2 o) const {
@@ -150,11 +155,17 @@ std::vector<double> RangeImageRayCaster::ScanBatch(const std::vector<Pose2>& sen
                                                    const BeamFan& fan) const {
   const std::size_t beams = static_cast<std::size_t>(std::max(fan.count, 0));
   std::vector<double> out(sensor_poses.size() * beams);
-  std::vector<Vec2> unit(beams);
+  std::vector<double> ux(beams), uy(beams);
   for (std::size_t j = 0; j < beams; ++j) {
     const double b = fan.angle_min + static_cast<double>(j) * fan.angle_increment;
-    unit[j] = {std::cos(b), std::sin(b)};
+    ux[j] = std::cos(b);
+    uy[j] = std::sin(b);
   }
+  // The common case eight beams at a time where usable; the other beams (listed in `rest`) and
+  // every beam elsewhere by the scalar query.
+  const bool vector = params_.vector_kernel && !params_.bracket_positions &&
+                      raycast_internal::CommonFacesAvx512Usable();
+  std::vector<raycast_internal::RestBeam> rest(beams);
   const double bins = params_.bins, step = fan.angle_increment * bin_scale_;
   const std::size_t span =
       static_cast<std::size_t>(std::abs(step) * static_cast<double>(beams)) + 2;
@@ -186,13 +197,29 @@ std::vector<double> RangeImageRayCaster::ScanBatch(const std::vector<Pose2>& sen
     }
     const double heading = frame_.ToLocalAngle(p.theta);
     const double c = std::cos(heading), s = std::sin(heading);
-    // Bin positions step by a constant; rounding may differ from Range()'s at a bin boundary.
-    double pos = BinPosition(heading + fan.angle_min, bin_scale_);
-    for (std::size_t j = 0; j < beams; ++j, pos += step) {
-      if (pos >= bins) pos -= bins;
-      if (pos < 0.0) pos += bins;
-      const Vec2 d{c * unit[j].x - s * unit[j].y, s * unit[j].x + c * unit[j].y};
-      const double range = RangeCells({o, d, {1.0 / d.x, 1.0 / d.y}}, rows, pos) * resolution_;
+    // Bin positions a constant step apart; rounding may differ from Range()'s at a bin boundary.
+    const double first = BinPosition(heading + fan.angle_min, bin_scale_);
+    std::size_t n_rest = beams;
+    if (vector) {
+      const raycast_internal::FaceRowView view{rows.row[0], params_.bins, entry_bits_.data(),
+                                               width_,      height_,      t_limit_};
+      const raycast_internal::FanView beams_view{
+          o.x, o.y, c, s, ux.data(), uy.data(), first, step, beams, resolution_, fan.max_range};
+      n_rest = raycast_internal::CommonFacesAvx512(view, beams_view, dst, rest.data());
+    } else {
+      for (std::size_t j = 0; j < beams; ++j)
+        rest[j] = {static_cast<std::uint32_t>(j), false, 0, 0};
+    }
+    for (std::size_t m = 0; m < n_rest; ++m) {
+      const raycast_internal::RestBeam& left = rest[m];
+      const std::size_t j = left.beam;
+      const Vec2 d{c * ux[j] - s * uy[j], s * ux[j] + c * uy[j]};
+      const Ray r{o, d, {1.0 / d.x, 1.0 / d.y}};
+      const double cells =
+          left.verdict
+              ? Settle(r, left.best, left.rejected)
+              : RangeCells(r, rows, raycast_internal::FanBinPosition(first, j, step, bins));
+      const double range = cells * resolution_;
       dst[j] = range <= fan.max_range ? range : kNoReturn;
     }
   }
@@ -200,7 +227,8 @@ std::vector<double> RangeImageRayCaster::ScanBatch(const std::vector<Pose2>& sen
 }
 
 std::size_t RangeImageRayCaster::MemoryBytes() const {
-  return faces_.size() * sizeof(std::uint16_t) + mask_.MemoryBytes() + exact_.MemoryBytes();
+  return faces_.size() * sizeof(std::uint16_t) + mask_.MemoryBytes() + entry_bits_.size() +
+         exact_.MemoryBytes();
 }
 
 }  // namespace dsloc

@@ -17,6 +17,10 @@ struct RangeImageParams {
   // Candidates from the four lattice positions around the origin (true) or only from the
   // position of the origin's block (false: about 2.5x faster, about 4x more missed edges).
   bool bracket_positions = false;
+  // ScanBatch takes the common case (both stored rays agree and the real ray enters through their
+  // face) eight beams at a time with AVX-512 where the CPU has it (false: scalar throughout).
+  // Either way the ranges are the same bit for bit; only the single-position query is vectorised.
+  bool vector_kernel = true;
 };
 
 // Build: from every lattice position (centre of each stride x stride block of cells, or of its
@@ -66,6 +70,10 @@ class RangeImageRayCaster final : public RayCaster {
   Rows RowsAt(Vec2 o) const;
   // Range in cells (+inf: no hit in the grid); bin_pos = heading * bins / (2 pi) in [0, bins).
   double RangeCells(const Ray& r, const Rows& rows, double bin_pos) const;
+  // The range in cells from the candidates' verdict: `best` the nearest accepted face, `rejected`
+  // the nearest face crossed ahead but not entered (+inf: none); walks the cells where they
+  // leave it open.
+  double Settle(const Ray& r, double best, double rejected) const;
   Hit Candidate(std::uint16_t e, const Ray& r) const;
   // Exact cell walk from parameter t0 (from 0 if t0's cell is not free) to the first occupied
   // cell; +inf if none is entered up to t_end or inside the grid.
@@ -82,7 +90,10 @@ class RangeImageRayCaster final : public RayCaster {
   ExactRayCaster exact_;
   double t_limit_;  // cells; a face line crossed farther away lies outside the grid
   OccupancyMask mask_;
-  std::vector<std::uint16_t> faces_;  // [(v * lattice_w_ + u) * bins + k]
+  std::vector<std::uint8_t> entry_bits_;  // raycast_internal::FaceEntryBits of mask_
+  // [(v * lattice_w_ + u) * bins + k], and one padding entry so a 32-bit load at any entry stays
+  // inside the storage.
+  std::vector<std::uint16_t> faces_;
 };
 
 }  // namespace dsloc

@@ -10,6 +10,7 @@
 #include "core/common/laser_scan.h"
 #include "core/map/distance_field.h"
 #include "core/raycast/internal/grid_walk.h"
+#include "core/raycast/internal/range_image_common.h"
 #include "core/raycast/internal/range_image_lattice.h"
 #include "core/raycast/ray_cast_range_image.h"
 
@@ -64,6 +65,24 @@ std::uint16_t FirstFace(const OccupancyMask& occ, const DistanceField& field, Ve
 
 }  // namespace
 
+namespace raycast_internal {
+
+std::vector<std::uint8_t> FaceEntryBits(const OccupancyMask& mask) {
+  const int w = mask.width(), h = mask.height();
+  std::vector<std::uint8_t> bits(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) + 3, 0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      bits[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+           static_cast<std::size_t>(x)] =
+          static_cast<std::uint8_t>((mask.At(x, y) ? 1 : 0) | (mask.Occupied(x - 1, y) ? 2 : 0) |
+                                    (mask.Occupied(x, y - 1) ? 4 : 0));
+    }
+  }
+  return bits;
+}
+
+}  // namespace raycast_internal
+
 RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImageParams params)
     : params_(params),
       width_(grid.width()),
@@ -75,7 +94,8 @@ RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImagePa
       frame_(grid),
       exact_(grid),
       t_limit_(2.0 * (grid.width() + grid.height())),
-      mask_(grid) {
+      mask_(grid),
+      entry_bits_(raycast_internal::FaceEntryBits(mask_)) {
   if (params.lattice_stride < 1 || params.bins < 2 || grid.width() >= 0x7ffe ||
       grid.height() >= 0x7ffe) {
     throw std::invalid_argument(
@@ -91,7 +111,9 @@ RangeImageRayCaster::RangeImageRayCaster(const OccupancyGrid& grid, RangeImagePa
     const double a = static_cast<double>(k) / bin_scale_;
     dirs[k] = {std::cos(a), std::sin(a)};
   }
-  faces_.resize(static_cast<std::size_t>(lattice_w_) * static_cast<std::size_t>(lattice_h_) * bins);
+  faces_.resize(
+      static_cast<std::size_t>(lattice_w_) * static_cast<std::size_t>(lattice_h_) * bins + 1,
+      kMiss);
   std::size_t e = 0;
   for (int v = 0; v < lattice_h_; ++v) {
     for (int u = 0; u < lattice_w_; ++u) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/raycast/ray_cast_exact.h"
+#include "core/raycast/ray_cast_range_image.h"
 #include "core/raycast/ray_caster.h"
 #include "scenarios/synthetic/range_error.h"
 #include "scenarios/synthetic/synthetic_hall.h"
@@ -60,6 +61,23 @@ void BM_Cast(benchmark::State& state, std::string method) {
   }
 }
 
+// The range image's batch with its AVX2 kernel (range(0) = 1) or scalar throughout (0): the same
+// ranges, so only the time differs.
+void BM_CastRangeImageKernel(benchmark::State& state) {
+  RangeImageParams params;
+  params.vector_kernel = state.range(0) != 0;
+  const RangeImageRayCaster caster(Hall(), params);
+  const BeamFan fan = PaperFan();
+  double sum = 0.0;
+  for (auto _ : state) {
+    const std::vector<double> r = caster.ScanBatch(Poses(), fan);
+    sum += r[r.size() / 2];
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * Poses().size()) *
+                          fan.count);
+}
+
 // Table build and one 1000 x 181 batch on a square map of range(0) m of tiled halls.
 void BM_CastMapSize(benchmark::State& state, std::string method) {
   const double side = static_cast<double>(state.range(0));
@@ -102,12 +120,20 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->MinTime(1.0);
   }
+  for (const int vector : {0, 1}) {
+    benchmark::RegisterBenchmark("BM_CastRangeImageKernel", dsloc::BM_CastRangeImageKernel)
+        ->Arg(vector)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
+  }
   benchmark::Initialize(&argc, argv);
   dsloc::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.PrintRatios({{"BM_Cast/range_image/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
-                        {"BM_Cast/strip_table/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
-                        {"BM_Cast/exact/min_time:1.000", "BM_Cast/marching/min_time:1.000"}});
+  reporter.PrintRatios(
+      {{"BM_CastRangeImageKernel/1/min_time:1.000", "BM_CastRangeImageKernel/0/min_time:1.000"},
+       {"BM_Cast/range_image/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
+       {"BM_Cast/strip_table/min_time:1.000", "BM_Cast/marching/min_time:1.000"},
+       {"BM_Cast/exact/min_time:1.000", "BM_Cast/marching/min_time:1.000"}});
   benchmark::Shutdown();
   return 0;
 }

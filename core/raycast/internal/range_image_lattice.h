@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <numbers>
 
@@ -16,6 +17,15 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Heading a (rad, any value) as a position in [0, bins) of the heading bins.
 inline double BinPosition(double a, double bin_scale) {
   return (a - kTwoPi * std::floor(a * (1.0 / kTwoPi))) * bin_scale;
+}
+
+// Beam j's bin position in [0, bins) when beam 0's is `first` and they lie `step` bins apart:
+// first + j step brought into range by whole turns (the vector kernel does the same operations).
+inline double FanBinPosition(double first, std::size_t j, double step, double bins) {
+  double q = first + static_cast<double>(j) * step;
+  while (q >= bins) q -= bins;
+  while (q < 0.0) q += bins;
+  return q;
 }
 
 // floor() without the libm call (x must be within +-2^62).

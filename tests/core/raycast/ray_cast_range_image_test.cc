@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 
 #include "core/common/laser_scan.h"
+#include "core/common/random.h"
+#include "core/raycast/internal/range_image_common.h"
 #include "core/raycast/ray_cast_exact.h"
 #include "tests/support/range_error.h"
 #include "tests/support/synthetic_hall.h"
@@ -74,6 +77,69 @@ TEST(RangeImageRayCaster, BatchEqualsSingleRays) {
   std::printf("range_image batch vs Range(): %d of %zu beams differ\n", differ, poses.size() * 181);
   EXPECT_EQ(differ, 0);
   EXPECT_EQ(c.Scan(poses[0], fan), std::vector<double>(batch.begin(), batch.begin() + 181));
+}
+
+// A room with random boxes and single occupied cells, some unknown cells, and the grid's frame
+// rotated and shifted, so faces of every axis, direction and position occur.
+OccupancyGrid ClutteredRoom(std::uint64_t seed) {
+  Rng rng(seed);
+  OccupancyGrid g(160, 120, 0.05, Pose2{-1.0, 2.0, 0.3}, Cell::kFree);
+  for (int x = 0; x < 160; ++x) g.Set({x, 0}, Cell::kOccupied), g.Set({x, 119}, Cell::kOccupied);
+  for (int y = 0; y < 120; ++y) g.Set({0, y}, Cell::kOccupied), g.Set({159, y}, Cell::kOccupied);
+  for (int b = 0; b < 25; ++b) {
+    const int x0 = static_cast<int>(rng.UniformIndex(150)),
+              y0 = static_cast<int>(rng.UniformIndex(110));
+    const int w = 1 + static_cast<int>(rng.UniformIndex(8)),
+              h = 1 + static_cast<int>(rng.UniformIndex(8));
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x) g.Set({x, y}, Cell::kOccupied);
+  }
+  for (int k = 0; k < 200; ++k) {
+    const int x = static_cast<int>(rng.UniformIndex(160)),
+              y = static_cast<int>(rng.UniformIndex(120));
+    g.Set({x, y}, k % 3 == 0 ? Cell::kUnknown : Cell::kOccupied);
+  }
+  return g;
+}
+
+// The vector kernel gives exactly the scalar query's ranges: on the hall
+// and on cluttered rotated rooms, for the paper's fan, a full circle, a reversed fan and a fan
+// with a beam count that leaves a partial register, from poses anywhere (also in walls and
+// outside the grid).
+TEST(RangeImageRayCaster, VectorKernelGivesTheScalarRangesBitForBit) {
+  if (!raycast_internal::CommonFacesAvx512Usable()) {
+    GTEST_SKIP() << "this CPU has no AVX-512 F/VL: the batch is scalar throughout";
+  }
+  const std::vector<BeamFan> fans = {PaperFan(),
+                                     {-kPi, 2 * kPi / 360, 360, 30.0},
+                                     {kPi / 2, -kPi / 180, 181, 8.0},
+                                     {-1.0, 0.01, 203, 4.0}};
+  std::vector<OccupancyGrid> maps = {SyntheticHall()};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) maps.push_back(ClutteredRoom(seed));
+  std::size_t beams = 0;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    RangeImageParams params;
+    const RangeImageRayCaster vector(maps[m], params);
+    params.vector_kernel = false;
+    const RangeImageRayCaster scalar(maps[m], params);
+    std::vector<Pose2> poses = RandomFreePoses(maps[m], 60, 20 + m);
+    Rng rng(40 + m);
+    for (int k = 0; k < 40; ++k) {  // anywhere in and around the grid, walls included
+      const Vec2 c = maps[m].CellCenter({0, 0});
+      poses.push_back(
+          {c.x + rng.Uniform(-2.0, 10.0), c.y + rng.Uniform(-2.0, 10.0), rng.Uniform(-4.0, 4.0)});
+    }
+    for (const BeamFan& fan : fans) {
+      const std::vector<double> a = vector.ScanBatch(poses, fan), b = scalar.ScanBatch(poses, fan);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(double)), 0)
+            << "map " << m << " beam " << i << ": " << a[i] << " vs " << b[i];
+      }
+      beams += a.size();
+    }
+  }
+  std::printf("range_image vector kernel: %zu beams equal to the scalar query\n", beams);
 }
 
 // The bar for a fast method: p99 absolute error <= 0.10 m against the exact method
