@@ -46,7 +46,9 @@ bool MarchAvx2Usable(const MarchField& f) {
 
 void March(const MarchField& f, const MarchRay* rays, const std::size_t* slots, std::size_t n,
            double* out) {
-  if (MarchAvx2Usable(f)) {
+  if (MarchAvx512Usable(f)) {
+    MarchAvx512(f, rays, slots, n, out);
+  } else if (MarchAvx2Usable(f)) {
     MarchAvx2(f, rays, slots, n, out);
   } else {
     MarchScalar(f, rays, slots, n, out);

@@ -43,9 +43,13 @@ void MarchScalar(const MarchField& f, const MarchRay* rays, const std::size_t* s
                  double* out);
 void MarchAvx2(const MarchField& f, const MarchRay* rays, const std::size_t* slots, std::size_t n,
                double* out);
+void MarchAvx512(const MarchField& f, const MarchRay* rays, const std::size_t* slots, std::size_t n,
+                 double* out);
 // True when this CPU runs AVX2 and the field's cell indices fit the 32-bit gather.
 bool MarchAvx2Usable(const MarchField& f);
-// MarchAvx2 where usable, else MarchScalar.
+// True when this CPU runs AVX-512 F and the field's cell indices fit the 32-bit gather.
+bool MarchAvx512Usable(const MarchField& f);
+// MarchAvx512 where usable, else MarchAvx2 where usable, else MarchScalar.
 void March(const MarchField& f, const MarchRay* rays, const std::size_t* slots, std::size_t n,
            double* out);
 

@@ -1,5 +1,5 @@
-// The ray-march kernels: scalar lanes and AVX2 lanes give the ranges of MarchStep repeated on each
-// ray alone, bit for bit, including rays that start past their span or leave the grid.
+// The ray-march kernels: scalar, AVX2 and AVX-512 lanes give MarchStep's ranges on each ray alone,
+// bit for bit, including rays that start past their span or leave the grid.
 // Source: core/raycast/internal/march.h.
 #include "core/raycast/internal/march.h"
 
@@ -90,6 +90,15 @@ TEST_F(MarchTest, Avx2LanesEqualOneRayAtATime) {
   }
 }
 
+TEST_F(MarchTest, Avx512LanesEqualOneRayAtATime) {
+  if (!MarchAvx512Usable(Field())) GTEST_SKIP() << "this CPU has no AVX-512 F";
+  for (const int n : {0, 1, 15, 33, 5000}) {
+    const std::vector<MarchRay> rays = RandomRays(Field(), n, 5);
+    EXPECT_EQ(BitMismatches(Batch(MarchAvx512, Field(), rays), OneByOne(Field(), rays)), 0)
+        << n << " rays";
+  }
+}
+
 // A grid without occupied cells has +inf everywhere: one step takes t to +inf, the next ends the
 // ray without a return, in every kernel.
 TEST(March, AFieldWithoutWallsEndsEveryRayWithoutAReturn) {
@@ -99,7 +108,12 @@ TEST(March, AFieldWithoutWallsEndsEveryRayWithoutAReturn) {
   const std::vector<double> want = OneByOne(f, rays);
   for (double r : want) EXPECT_EQ(r, kNoReturn);
   EXPECT_EQ(BitMismatches(Batch(MarchScalar, f, rays), want), 0);
-  if (MarchAvx2Usable(f)) EXPECT_EQ(BitMismatches(Batch(MarchAvx2, f, rays), want), 0);
+  if (MarchAvx2Usable(f)) {
+    EXPECT_EQ(BitMismatches(Batch(MarchAvx2, f, rays), want), 0);
+  }
+  if (MarchAvx512Usable(f)) {
+    EXPECT_EQ(BitMismatches(Batch(MarchAvx512, f, rays), want), 0);
+  }
 }
 
 }  // namespace
