@@ -22,7 +22,15 @@ std::string GridSizeProblem(double width, double height) {
 }
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 origin, Cell fill)
-    : width_(width), height_(height), resolution_(resolution), origin_(origin) {
+    : width_(width),
+      height_(height),
+      resolution_(resolution),
+      origin_(origin),
+      inverse_origin_(origin.Inverse()),
+      origin_cos_(std::cos(origin.theta)),
+      origin_sin_(std::sin(origin.theta)),
+      inverse_cos_(std::cos(inverse_origin_.theta)),
+      inverse_sin_(std::sin(inverse_origin_.theta)) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("OccupancyGrid: size must be > 0");
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
     throw std::invalid_argument("OccupancyGrid: resolution must be finite and > 0");
@@ -32,12 +40,16 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 ori
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
 
+// origin_.Inverse() * p and origin_ * local, term for term as Pose2's operator* computes them.
 Vec2 OccupancyGrid::WorldToLocal(Vec2 p) const {
-  const Pose2 inv = origin_.Inverse();
-  return inv * p;
+  return {inverse_origin_.x + inverse_cos_ * p.x - inverse_sin_ * p.y,
+          inverse_origin_.y + inverse_sin_ * p.x + inverse_cos_ * p.y};
 }
 
-Vec2 OccupancyGrid::LocalToWorld(Vec2 local) const { return origin_ * local; }
+Vec2 OccupancyGrid::LocalToWorld(Vec2 local) const {
+  return {origin_.x + origin_cos_ * local.x - origin_sin_ * local.y,
+          origin_.y + origin_sin_ * local.x + origin_cos_ * local.y};
+}
 
 CellIndex OccupancyGrid::WorldToCell(Vec2 p) const {
   const Vec2 l = WorldToLocal(p);

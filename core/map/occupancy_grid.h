@@ -53,7 +53,11 @@ class OccupancyGrid {
   Vec2 CellCenter(CellIndex c) const;
 
   std::size_t CountOf(Cell v) const;
-  friend bool operator==(const OccupancyGrid&, const OccupancyGrid&) = default;
+  // Equal sizes, resolutions, origins and cells (the cached rotations follow from the origin).
+  friend bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.resolution_ == b.resolution_ &&
+           a.origin_ == b.origin_ && a.cells_ == b.cells_;
+  }
 
  private:
   std::size_t Index(CellIndex c) const {
@@ -64,6 +68,10 @@ class OccupancyGrid {
   int height_;
   double resolution_;
   Pose2 origin_;
+  // origin_.Inverse() and the cosines and sines of both yaws, computed once: the transforms
+  // give what Pose2's operators give, without a cos/sin per call.
+  Pose2 inverse_origin_;
+  double origin_cos_, origin_sin_, inverse_cos_, inverse_sin_;
   std::vector<Cell> cells_;
 };
 
