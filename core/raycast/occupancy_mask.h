@@ -10,12 +10,13 @@
 
 namespace dsloc {
 
-// Row-major like the grid; free and unknown cells are transparent (0).
+// Row-major like the grid; free and unknown cells are transparent (0). Three zero bytes follow
+// the last cell, so a 32-bit load at any cell stays inside the storage.
 class OccupancyMask {
  public:
   explicit OccupancyMask(const OccupancyGrid& grid)
-      : width_(grid.width()), height_(grid.height()), occupied_(grid.cells().size()) {
-    for (std::size_t i = 0; i < occupied_.size(); ++i) {
+      : width_(grid.width()), height_(grid.height()), occupied_(grid.cells().size() + 3, 0) {
+    for (std::size_t i = 0; i < grid.cells().size(); ++i) {
       occupied_[i] = grid.cells()[i] == Cell::kOccupied ? 1 : 0;
     }
   }
@@ -34,6 +35,7 @@ class OccupancyMask {
   // False outside the grid (the space outside is empty).
   bool Occupied(long x, long y) const { return Inside(x, y) && At(x, y); }
   std::size_t MemoryBytes() const { return occupied_.size(); }
+  const std::uint8_t* data() const { return occupied_.data(); }
 
  private:
   int width_, height_;

@@ -2,6 +2,8 @@
 // Source: Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (Eurographics 1987).
 #pragma once
 
+#include <vector>
+
 #include "core/raycast/occupancy_mask.h"
 #include "core/raycast/ray_caster.h"
 
@@ -15,6 +17,10 @@ class ExactRayCaster final : public RayCaster {
   std::string_view name() const override { return "exact"; }
   double Range(Vec2 origin, double angle, double max_range) const override;
   std::size_t MemoryBytes() const override { return mask_.MemoryBytes(); }
+  // Range() of every beam (the same angle sums, the same ranges bit for bit), the walks run in
+  // batches (eight per AVX-512 register where the CPU has it).
+  std::vector<double> ScanBatch(const std::vector<Pose2>& sensor_poses,
+                                const BeamFan& fan) const override;
 
  private:
   double resolution_;

@@ -9,6 +9,15 @@
 
 namespace dsloc::raycast_internal {
 
+// A walk's whole state, to hand a walk to another loop (the batch kernels) and back.
+struct GridWalkState {
+  long ix, iy;
+  double t;
+  int step_x, step_y;
+  double delta_x, delta_y;
+  double next_x, next_y;
+};
+
 // The ray p + (t' - t) d (cell units) from parameter t in cell (ix, iy), which must contain p.
 // Step() enters the next cell the ray crosses: the one across the nearer of the next vertical
 // (x) and horizontal (y) cell boundaries, the y one on ties; t becomes the parameter of entry.
@@ -24,6 +33,20 @@ class GridWalk {
         delta_y_(d.y != 0.0 ? std::abs(1.0 / d.y) : kInf),
         next_x_(d.x != 0.0 ? t + (d.x > 0 ? ix + 1 - p.x : p.x - ix) * delta_x_ : kInf),
         next_y_(d.y != 0.0 ? t + (d.y > 0 ? iy + 1 - p.y : p.y - iy) * delta_y_ : kInf) {}
+
+  explicit GridWalk(const GridWalkState& s)
+      : ix_(s.ix),
+        iy_(s.iy),
+        t_(s.t),
+        step_x_(s.step_x),
+        step_y_(s.step_y),
+        delta_x_(s.delta_x),
+        delta_y_(s.delta_y),
+        next_x_(s.next_x),
+        next_y_(s.next_y) {}
+  GridWalkState State() const {
+    return {ix_, iy_, t_, step_x_, step_y_, delta_x_, delta_y_, next_x_, next_y_};
+  }
 
   // Returns true when an x boundary was crossed (ix changed), false for a y boundary.
   bool Step() {

@@ -69,7 +69,7 @@ TEST(OccupancyMask, OccupiedCellsOnlyAndEmptyOutside) {
   EXPECT_FALSE(m.Inside(-1, 0));
   EXPECT_FALSE(m.Occupied(1, 3));
   EXPECT_TRUE(m.Occupied(1, 2));
-  EXPECT_EQ(m.MemoryBytes(), 12u);
+  EXPECT_EQ(m.MemoryBytes(), 15u);  // 12 cells and the 3 bytes of load padding
 }
 
 }  // namespace

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <numbers>
+#include <vector>
 
 #include "core/common/laser_scan.h"
+#include "core/common/random.h"
+#include "tests/support/range_error.h"
 #include "tests/support/synthetic_hall.h"
 
 namespace dsloc {
@@ -55,6 +59,41 @@ TEST(ExactRayCaster, GridYawRotatesTheWorld) {
   const ExactRayCaster c(g);
   const Vec2 origin = g.LocalToWorld({0.5, 2.5});
   EXPECT_NEAR(c.Range(origin, kPi / 2, 25.0), 6.5, 1e-9);
+}
+
+// The batch (eight walks per AVX-512 register where the CPU has it) gives Range() of every beam
+// bit for bit: the hall and a rotated grid, poses inside, in walls and outside, three fans.
+TEST(ExactRayCaster, BatchEqualsRangeBitForBit) {
+  OccupancyGrid rotated = SyntheticHall();
+  rotated = OccupancyGrid(rotated.width(), rotated.height(), rotated.resolution(),
+                          Pose2{-3.0, 1.5, 0.7}, Cell::kFree);
+  for (int k = 0; k < rotated.width(); k += 7)
+    rotated.Set({k, (k * 13) % rotated.height()}, Cell::kOccupied);
+  const std::vector<BeamFan> fans = {
+      PaperFan(), {-kPi, 2 * kPi / 360, 360, 30.0}, {1.0, -0.01, 37, 3.0}};
+  for (const OccupancyGrid& g : {SyntheticHall(), rotated}) {
+    const ExactRayCaster c(g);
+    std::vector<Pose2> poses = RandomFreePoses(g, 30, 7);
+    Rng rng(8);
+    const Vec2 corner = g.CellCenter({0, 0});
+    for (int k = 0; k < 30; ++k) {
+      poses.push_back({corner.x + rng.Uniform(-5.0, 15.0), corner.y + rng.Uniform(-5.0, 40.0),
+                       rng.Uniform(-7.0, 7.0)});
+    }
+    for (const BeamFan& fan : fans) {
+      const std::vector<double> batch = c.ScanBatch(poses, fan);
+      ASSERT_EQ(batch.size(), poses.size() * static_cast<std::size_t>(fan.count));
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        for (int j = 0; j < fan.count; ++j) {
+          const double a = poses[i].theta + fan.angle_min + j * fan.angle_increment;
+          const double one = c.Range(poses[i].Translation(), a, fan.max_range);
+          const double b =
+              batch[i * static_cast<std::size_t>(fan.count) + static_cast<std::size_t>(j)];
+          ASSERT_EQ(std::memcmp(&one, &b, sizeof one), 0) << "pose " << i << " beam " << j;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
