@@ -106,7 +106,7 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
       }
     }
   }
-  // Marched in lanes (AVX2 where the CPU has it): the same ranges as Range() bit for bit.
+  // Marched in lanes (AVX-512 or AVX2 where the CPU has it): Range()'s ranges bit for bit.
   raycast_internal::March(Field(), rays.data(), slots.data(), rays.size(), out.data());
   return out;
 }
