@@ -126,7 +126,10 @@ DSLOC_AVX512 std::size_t CommonFacesAvx512(const FaceRowView& row, const FanView
         _mm256_and_si256(_mm256_mmask_i32gather_epi32(zero, lanes, k0, row.faces, 2), low16);
     const __m256i e1 =
         _mm256_and_si256(_mm256_mmask_i32gather_epi32(zero, lanes, k1, row.faces, 2), low16);
-    const Faces f0 = Check(row, b, e0, lanes), f1 = Check(row, b, e1, lanes);
+    // Far from edges both stored rays saw the same face in every lane: check it once.
+    const Faces f0 = Check(row, b, e0, lanes);
+    const Faces f1 =
+        _mm256_mask_cmpneq_epi32_mask(lanes, e0, e1) == 0 ? f0 : Check(row, b, e1, lanes);
     // The nearest entry, accepted when no rejected crossing lies before it.
     const __m512d best = _mm512_min_pd(_mm512_mask_blend_pd(f0.entry, no_return, f0.t),
                                        _mm512_mask_blend_pd(f1.entry, no_return, f1.t));
