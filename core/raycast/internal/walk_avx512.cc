@@ -32,7 +32,7 @@ struct Lanes {
   alignas(32) std::int32_t step_x[kGroups][kWidth];
   alignas(32) std::int32_t step_y[kGroups][kWidth];
   std::size_t slot[kGroups][kWidth];
-  bool live[kGroups][kWidth];
+  unsigned alive[kGroups];  // bit k: lane k holds a ray
 };
 
 void Load(Lanes& l, int g, int k, const WalkRay* ray, std::size_t slot) {
@@ -41,7 +41,7 @@ void Load(Lanes& l, int g, int k, const WalkRay* ray, std::size_t slot) {
     l.t_end[g][k] = -1.0;
     l.next_x[g][k] = l.next_y[g][k] = l.delta_x[g][k] = l.delta_y[g][k] = 0.0;
     l.ix[g][k] = l.iy[g][k] = l.step_x[g][k] = l.step_y[g][k] = 0;
-    l.live[g][k] = false;
+    l.alive[g] &= ~(1u << k);
     return;
   }
   const GridWalkState& w = ray->walk;
@@ -56,7 +56,7 @@ void Load(Lanes& l, int g, int k, const WalkRay* ray, std::size_t slot) {
   l.step_x[g][k] = w.step_x;
   l.step_y[g][k] = w.step_y;
   l.slot[g][k] = slot;
-  l.live[g][k] = true;
+  l.alive[g] |= 1u << k;
 }
 
 }  // namespace
@@ -68,6 +68,7 @@ __attribute__((target("avx512f,avx512vl"))) void WalkAvx512(const WalkGrid& g, c
                                                             const std::size_t* slots, std::size_t n,
                                                             double* out) {
   Lanes l;
+  for (unsigned& a : l.alive) a = 0;
   std::size_t next = 0;
   int live = 0;
   for (int q = 0; q < kGroups; ++q) {
@@ -86,6 +87,7 @@ __attribute__((target("avx512f,avx512vl"))) void WalkAvx512(const WalkGrid& g, c
   alignas(64) double t_at[kWidth];
   while (live > 0) {
     for (int q = 0; q < kGroups; ++q) {
+      if (l.alive[q] == 0) continue;  // a small batch's last rays: skip the emptied groups
       const __m512d t = _mm512_load_pd(l.t[q]);
       const __mmask8 within = _mm512_cmp_pd_mask(t, _mm512_load_pd(l.t_end[q]), _CMP_LE_OQ);
       const __m256i ix0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(l.ix[q]));
@@ -114,10 +116,9 @@ __attribute__((target("avx512f,avx512vl"))) void WalkAvx512(const WalkGrid& g, c
       const __mmask8 inside =
           _mm256_mask_cmplt_epu32_mask(_mm256_cmplt_epu32_mask(ix, width), iy, height);
       // A lane ends past its span, in an occupied cell (its range) or out of the grid.
-      for (unsigned ended = (~static_cast<unsigned>(within) | hit | (go & ~inside)) & 0xffu;
+      for (unsigned ended = (~static_cast<unsigned>(within) | hit | (go & ~inside)) & l.alive[q];
            ended != 0; ended &= ended - 1) {
         const int k = __builtin_ctz(ended);
-        if (!l.live[q][k]) continue;
         out[l.slot[q][k]] = (hit >> k) & 1 ? t_at[k] * g.resolution : kNoReturn;
         if (next < n) {
           Load(l, q, k, &rays[next], slots[next]);
