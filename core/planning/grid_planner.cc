@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
-#include <queue>
-#include <tuple>
+
+#include "core/planning/open_list.h"
 
 namespace dsloc {
 
@@ -73,10 +73,9 @@ std::vector<Vec2> GridPlanner::Plan(Vec2 start, Vec2 goal) const {
     return (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
   // (f, g, index): ties broken by the smaller index, so the path never depends on heap internals.
-  using Entry = std::tuple<double, double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  OpenList open;
   cost[static_cast<std::size_t>(si)] = 0.0;
-  open.emplace(heuristic(s.x, s.y), 0.0, si);
+  open.push({heuristic(s.x, s.y), 0.0, si});
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
@@ -106,7 +105,7 @@ std::vector<Vec2> GridPlanner::Plan(Vec2 start, Vec2 goal) const {
       if (ng < cost[static_cast<std::size_t>(j)]) {
         cost[static_cast<std::size_t>(j)] = ng;
         parent[static_cast<std::size_t>(j)] = i;
-        open.emplace(ng + heuristic(nx, ny), ng, j);
+        open.push({ng + heuristic(nx, ny), ng, j});
       }
     }
   }
