@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/raycast/internal/march.h"
+#include "core/raycast/internal/march_lanes.h"
 
 // GCC 12's AVX-512 intrinsics start from an "undefined" register, which its flow analysis
 // reports as maybe uninitialized (a compiler bug, fixed in GCC 13); silenced for this file.
@@ -18,35 +19,7 @@ namespace {
 constexpr int kWidth = 16;  // floats per register
 constexpr int kGroups = 2;  // registers stepped in turn, so that one's gather hides the other's
 
-// Lanes in structure-of-arrays form; a dead lane has t_end < t and no slot.
-struct Lanes {
-  alignas(64) float ox[kGroups][kWidth];
-  alignas(64) float oy[kGroups][kWidth];
-  alignas(64) float dx[kGroups][kWidth];
-  alignas(64) float dy[kGroups][kWidth];
-  alignas(64) float t[kGroups][kWidth];
-  alignas(64) float t_end[kGroups][kWidth];
-  std::size_t slot[kGroups][kWidth];
-  bool live[kGroups][kWidth];
-};
-
-void Load(Lanes& l, int g, int k, const MarchRay* ray, std::size_t slot) {
-  if (ray == nullptr) {
-    l.ox[g][k] = l.oy[g][k] = l.dx[g][k] = l.dy[g][k] = 0.0f;
-    l.t[g][k] = 0.0f;
-    l.t_end[g][k] = -1.0f;
-    l.live[g][k] = false;
-    return;
-  }
-  l.ox[g][k] = ray->ox;
-  l.oy[g][k] = ray->oy;
-  l.dx[g][k] = ray->dx;
-  l.dy[g][k] = ray->dy;
-  l.t[g][k] = ray->t;
-  l.t_end[g][k] = ray->t_end;
-  l.slot[g][k] = slot;
-  l.live[g][k] = true;
-}
+using Lanes = MarchLanes<kWidth, kGroups>;
 
 }  // namespace
 
@@ -63,18 +36,7 @@ __attribute__((target("avx512f"))) void MarchAvx512(const MarchField& f, const M
                                                     double* out) {
   Lanes l;
   std::size_t next = 0;
-  int live = 0;
-  for (int g = 0; g < kGroups; ++g) {
-    for (int k = 0; k < kWidth; ++k) {
-      if (next < n) {
-        Load(l, g, k, &rays[next], slots[next]);
-        ++next;
-        ++live;
-      } else {
-        Load(l, g, k, nullptr, 0);
-      }
-    }
-  }
+  int live = l.Fill(rays, slots, n, next);
   const __m512i width = _mm512_set1_epi32(f.width), height = _mm512_set1_epi32(f.height);
   const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
   alignas(64) float t_before[kWidth];
@@ -107,10 +69,10 @@ __attribute__((target("avx512f"))) void MarchAvx512(const MarchField& f, const M
         out[l.slot[g][k]] =
             (hit >> k) & 1 ? static_cast<double>(t_before[k]) * f.resolution : kNoReturn;
         if (next < n) {
-          Load(l, g, k, &rays[next], slots[next]);
+          l.Load(g, k, &rays[next], slots[next]);
           ++next;
         } else {
-          Load(l, g, k, nullptr, 0);
+          l.Load(g, k, nullptr, 0);
           --live;
         }
       }
