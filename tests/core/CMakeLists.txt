@@ -16,6 +16,7 @@ dsloc_add_test(dsloc_core_tests SANITIZE
     raycast/grid_walk_test.cc
     raycast/ray_cast_exact_test.cc
     raycast/march_test.cc
+    raycast/fan_rays_test.cc
     raycast/walk_batch_test.cc
     raycast/ray_cast_marching_test.cc
     raycast/ray_cast_range_image_test.cc
