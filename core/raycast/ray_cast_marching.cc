@@ -48,9 +48,9 @@ std::vector<double> MarchingRayCaster::ScanBatch(const std::vector<Pose2>& senso
   std::vector<double> out(total, kNoReturn);
   if (total == 0) return out;
   // Beam j points at heading + j * increment: unit vectors of j * increment, rotated per pose
-  // (internal/fan_rays.h: eight beams per AVX-512 register where the CPU has it). A beam whose
-  // rotated ray might round unlike Range()'s (a few in 1000) takes Range()'s cos/sin instead, so
-  // every range equals Range() bit for bit.
+  // (internal/fan_rays.h: eight beams per AVX-512 or four per AVX2 register where the CPU has
+  // it). A beam whose rotated ray might round unlike Range()'s (a few in 1000) takes Range()'s
+  // cos/sin instead, so every range equals Range() bit for bit.
   std::vector<double> ux(beams), uy(beams);
   for (std::size_t j = 0; j < beams; ++j) {
     const double b = static_cast<double>(j) * fan.angle_increment;

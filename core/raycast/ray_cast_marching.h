@@ -20,9 +20,9 @@ struct MarchField;
 // tools/bench/core_ray_cast_bench.cc (p99 about one cell).
 // The ray is clipped to the grid with the double direction and marched with its float rounding.
 // ScanBatch rotates per-beam unit vectors by one cos/sin per pose (angle sum) instead of one per
-// beam, and clips them, eight beams per AVX-512 register where the CPU has it; it marches many
-// rays at once (sixteen per AVX-512 or eight per AVX2 register where the CPU has it, else in
-// scalar lanes) so that their dependent steps overlap. Its ranges equal Range() bit for bit (a
+// beam, and clips them, eight beams per AVX-512 or four per AVX2 register where the CPU has it;
+// it marches many rays at once (sixteen per AVX-512 or eight per AVX2 register, else in scalar
+// lanes) so that their dependent steps overlap. Its ranges equal Range() bit for bit (a
 // beam whose rounding is in doubt takes Range()'s cos/sin).
 class MarchingRayCaster final : public RayCaster {
  public:

@@ -22,6 +22,8 @@ void RotatedRays(Vec2 o, Vec2 rot, const double* ux, const double* uy, std::size
                  const FanClip& c, const FanRays& out) {
   if (RotatedRaysAvx512Usable()) {
     RotatedRaysAvx512(o, rot, ux, uy, n, c, out);
+  } else if (RotatedRaysAvx2Usable()) {
+    RotatedRaysAvx2(o, rot, ux, uy, n, c, out);
   } else {
     RotatedRaysScalar(o, rot, ux, uy, n, c, out);
   }

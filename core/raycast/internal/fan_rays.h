@@ -65,11 +65,15 @@ struct FanRays {
 };
 void RotatedRaysScalar(Vec2 o, Vec2 rot, const double* ux, const double* uy, std::size_t n,
                        const FanClip& c, const FanRays& out);
+void RotatedRaysAvx2(Vec2 o, Vec2 rot, const double* ux, const double* uy, std::size_t n,
+                     const FanClip& c, const FanRays& out);
 void RotatedRaysAvx512(Vec2 o, Vec2 rot, const double* ux, const double* uy, std::size_t n,
                        const FanClip& c, const FanRays& out);
+// True when this CPU runs AVX2.
+bool RotatedRaysAvx2Usable();
 // True when this CPU runs AVX-512 F and VL.
 bool RotatedRaysAvx512Usable();
-// RotatedRaysAvx512 where usable, else RotatedRaysScalar.
+// RotatedRaysAvx512 where usable, else RotatedRaysAvx2 where usable, else RotatedRaysScalar.
 void RotatedRays(Vec2 o, Vec2 rot, const double* ux, const double* uy, std::size_t n,
                  const FanClip& c, const FanRays& out);
 

@@ -1,5 +1,4 @@
-// The fan's rotated rays: the AVX-512 kernel gives RotatedRay's rays and flags bit for bit,
-// including origins on the grid's edges, directions near the axes and empty spans.
+// The fan's rotated rays: every kernel equals RotatedRay bit for bit, edges and axes included.
 // Source: core/raycast/internal/fan_rays.h.
 #include "core/raycast/internal/fan_rays.h"
 
@@ -76,13 +75,14 @@ TEST(RotatedRays, KernelsEqualOneBeamAtATime) {
   for (const FanCase& f : RandomFans(2000, 7)) {
     const auto scalar = Kernel(RotatedRaysScalar, f);
     const auto dispatched = Kernel(RotatedRays, f);
+    const auto avx2 = RotatedRaysAvx2Usable() ? Kernel(RotatedRaysAvx2, f) : scalar;
     const auto avx512 = RotatedRaysAvx512Usable() ? Kernel(RotatedRaysAvx512, f) : scalar;
     for (std::size_t j = 0; j < f.ux.size(); ++j) {
       MarchRay want;
       const bool keep = RotatedRay(f.o, f.rot, {f.ux[j], f.uy[j]}, f.clip, want);
       ++beams;
       kept += keep;
-      for (const auto* got : {&scalar[j], &dispatched[j], &avx512[j]}) {
+      for (const auto* got : {&scalar[j], &dispatched[j], &avx2[j], &avx512[j]}) {
         if (got->has_value() != keep || (keep && !SameRay(**got, want))) ++mismatches;
       }
     }
@@ -92,7 +92,9 @@ TEST(RotatedRays, KernelsEqualOneBeamAtATime) {
   // spans are empty): at least a quarter of the beams are kept, the axis beams are not.
   EXPECT_GT(kept, beams / 4);
   EXPECT_LT(kept, beams);
-  if (!RotatedRaysAvx512Usable()) GTEST_SKIP() << "this CPU has no AVX-512 F and VL: scalar only";
+  if (!RotatedRaysAvx2Usable() || !RotatedRaysAvx512Usable()) {
+    GTEST_SKIP() << "this CPU lacks AVX2 or AVX-512 F and VL: those kernels were not compared";
+  }
 }
 
 TEST(RotatedRay, RefusesAnAxisBeamAndAnEmptySpan) {
