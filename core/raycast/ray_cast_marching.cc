@@ -15,16 +15,11 @@ namespace dsloc {
 MarchingRayCaster::MarchingRayCaster(const OccupancyGrid& grid)
     : resolution_(grid.resolution()), frame_(grid), field_(grid) {}
 
-raycast_internal::MarchRay MarchingRayCaster::ToFloat(Vec2 o, Vec2 d, const RaySpan& span) {
-  return {static_cast<float>(o.x), static_cast<float>(o.y),     static_cast<float>(d.x),
-          static_cast<float>(d.y), static_cast<float>(span.t0), static_cast<float>(span.t1)};
-}
-
 std::optional<raycast_internal::MarchRay> MarchingRayCaster::Clip(Vec2 o, Vec2 d,
                                                                   double max_cells) const {
   const auto span = ClipRayToBox(o, d, max_cells, field_.width(), field_.height());
   if (!span) return std::nullopt;
-  return ToFloat(o, d, *span);
+  return raycast_internal::ToMarchRay(o, d, span->t0, span->t1);
 }
 
 raycast_internal::MarchField MarchingRayCaster::Field() const {

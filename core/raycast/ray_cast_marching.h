@@ -37,7 +37,6 @@ class MarchingRayCaster final : public RayCaster {
   // The ray from o_cells along the unit vector d, clipped in double precision, then rounded to
   // float for the march; nullopt when it misses the grid within max_cells.
   std::optional<raycast_internal::MarchRay> Clip(Vec2 o_cells, Vec2 d, double max_cells) const;
-  static raycast_internal::MarchRay ToFloat(Vec2 o_cells, Vec2 d, const RaySpan& span);
   raycast_internal::MarchField Field() const;
 
   double resolution_;

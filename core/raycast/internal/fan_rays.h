@@ -47,8 +47,7 @@ inline bool RotatedRay(Vec2 o, Vec2 rot, Vec2 u, const FanClip& c, MarchRay& out
         RoundsAlike(t1, kSpanGuard * t1))) {
     return false;
   }
-  out = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(d.x),
-         static_cast<float>(d.y), static_cast<float>(t0),  static_cast<float>(t1)};
+  out = ToMarchRay(o, d, t0, t1);
   return true;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
 
 namespace dsloc::raycast_internal {
 
@@ -15,6 +16,13 @@ namespace dsloc::raycast_internal {
 struct MarchRay {
   float ox, oy, dx, dy, t, t_end;
 };
+
+// The ray o + t d, t in [t0, t1], clipped in double precision and rounded to float for the
+// march: the one rounding that Range() and the batches share (so their ranges agree bit for bit).
+inline MarchRay ToMarchRay(Vec2 o, Vec2 d, double t0, double t1) {
+  return {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(d.x),
+          static_cast<float>(d.y), static_cast<float>(t0),  static_cast<float>(t1)};
+}
 
 // The distance field the rays march on: row-major cells (distance in cells, 0 = occupied).
 struct MarchField {

@@ -71,8 +71,9 @@ std::vector<std::optional<MarchRay>> Kernel(void (*kernel)(Vec2, Vec2, const dou
 bool SameRay(const MarchRay& a, const MarchRay& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(RotatedRays, KernelsEqualOneBeamAtATime) {
-  int beams = 0, kept = 0, mismatches = 0;
+  int beams = 0, kept = 0, mismatches = 0, inside = 0, kept_inside = 0;
   for (const FanCase& f : RandomFans(2000, 7)) {
+    const bool within = f.o.x > 0.0 && f.o.x < f.clip.width && f.o.y > 0.0 && f.o.y < f.clip.height;
     const auto scalar = Kernel(RotatedRaysScalar, f);
     const auto dispatched = Kernel(RotatedRays, f);
     const auto avx2 = RotatedRaysAvx2Usable() ? Kernel(RotatedRaysAvx2, f) : scalar;
@@ -82,6 +83,8 @@ TEST(RotatedRays, KernelsEqualOneBeamAtATime) {
       const bool keep = RotatedRay(f.o, f.rot, {f.ux[j], f.uy[j]}, f.clip, want);
       ++beams;
       kept += keep;
+      inside += within;
+      kept_inside += within && keep;
       for (const auto* got : {&scalar[j], &dispatched[j], &avx2[j], &avx512[j]}) {
         if (got->has_value() != keep || (keep && !SameRay(**got, want))) ++mismatches;
       }
@@ -89,9 +92,11 @@ TEST(RotatedRays, KernelsEqualOneBeamAtATime) {
   }
   EXPECT_EQ(mismatches, 0) << "of " << beams << " beams";
   // Both outcomes occur (a third of the origins lie on or outside the grid's edges, so many
-  // spans are empty): at least a quarter of the beams are kept, the axis beams are not.
+  // spans are empty): at least a quarter of the beams are kept, the axis beams are not; from
+  // origins inside the grid the fast path takes more than nine beams in ten (95 % here).
   EXPECT_GT(kept, beams / 4);
   EXPECT_LT(kept, beams);
+  EXPECT_GT(kept_inside, 9 * inside / 10) << kept_inside << " of " << inside;
   if (!RotatedRaysAvx2Usable() || !RotatedRaysAvx512Usable()) {
     GTEST_SKIP() << "this CPU lacks AVX2 or AVX-512 F and VL: those kernels were not compared";
   }
