@@ -9,6 +9,7 @@ target_sources(dsloc_scenarios PRIVATE
   behaviour_controller.cc
   checked_run.cc
   closed_loop.cc
+  crowd_reader.cc
   determinism_check.cc
   expectations.cc
   expectations_reader.cc

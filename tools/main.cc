@@ -1,7 +1,6 @@
 // dsloc: the command-line program (run, sim, render, net, map, replay, sweep, keys).
 // Source: README.md (Using it; exit 0 ok, 1 expectation failed, 2 bad input).
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
 
@@ -10,9 +9,9 @@
 #include "tools/cmd_keys.h"
 #include "tools/cmd_map.h"
 #include "tools/cmd_net.h"
-#include "tools/cmd_run.h"
 #include "tools/cmd_render.h"
 #include "tools/cmd_replay.h"
+#include "tools/cmd_run.h"
 #include "tools/cmd_sim.h"
 #include "tools/cmd_sweep.h"
 

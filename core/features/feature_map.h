@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/map/occupancy_grid.h"
 #include "core/features/scan_lines.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 

@@ -2,8 +2,8 @@
 // Source: Lee & Chung (2006) Sec. IV-B (1000 samples spread uniformly); Thrun et al., PR ch. 8.
 #pragma once
 
-#include "core/map/occupancy_grid.h"
 #include "core/filter/sample_set.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 

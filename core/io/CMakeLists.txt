@@ -17,6 +17,7 @@ dsloc_library(dsloc_core_io
     pgm_image.cc
     png_image.cc
     yaml_map.cc
+    yaml_map_lists.cc
   PUBLIC dsloc_features dsloc_petri yaml-cpp
   PRIVATE PNG::PNG ZLIB::ZLIB pugixml::pugixml)
 add_subdirectory(mcap)

@@ -2,12 +2,12 @@
 // Source: Lee & Chung (2006) Sec. III (thresholds, samples, eq. (3)); dsloc choices beyond it.
 #include "core/localizer/localizer_keys.h"
 
-#include "core/localizer/internal/check_keys.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include "core/localizer/internal/check_keys.h"
 
 namespace dsloc {
 namespace {

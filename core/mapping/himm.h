@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/common/laser_scan.h"
-#include "core/map/occupancy_grid.h"
 #include "core/common/pose2.h"
+#include "core/map/occupancy_grid.h"
 
 namespace dsloc {
 

@@ -18,10 +18,11 @@ struct StripTableParams {
 // phi_k; along each strip's centre line the exact intervals [s_in, s_out] covered by occupied cells
 // are stored, merged and sorted. Query: nearest heading, strip of the origin, binary search for the
 // next run ahead (or behind, for headings in [pi, 2 pi)). No trigonometry, no marching.
-// Error sources (measured in tests/core/raycast/ray_cast_strip_table_test.cc and core_ray_cast_bench):
-// the heading is rounded by up to pi/(4K) rad (lateral offset r*pi/(4K) at range r) and the ray is
-// shifted by up to h/2 cells sideways to the strip centre line; both move the hit point along the
-// wall (range error ~ offset * tan(incidence)) and flip hits at silhouette edges.
+// Error sources (measured in tests/core/raycast/ray_cast_strip_table_test.cc and
+// core_ray_cast_bench): the heading is rounded by up to pi/(4K) rad (lateral offset r*pi/(4K) at
+// range r) and the ray is shifted by up to h/2 cells sideways to the strip centre line; both move
+// the hit point along the wall (range error ~ offset * tan(incidence)) and flip hits at silhouette
+// edges.
 class StripTableRayCaster final : public RayCaster {
  public:
   explicit StripTableRayCaster(const OccupancyGrid& grid, StripTableParams params = {});

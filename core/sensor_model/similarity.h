@@ -6,11 +6,11 @@
 #include <string_view>
 #include <vector>
 
-#include "core/features/feature_map.h"
 #include "core/common/laser_scan.h"
+#include "core/features/feature_map.h"
+#include "core/features/scan_lines.h"
 #include "core/map/occupancy_grid.h"
 #include "core/raycast/ray_caster.h"
-#include "core/features/scan_lines.h"
 
 namespace dsloc {
 

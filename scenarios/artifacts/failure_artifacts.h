@@ -54,10 +54,10 @@ std::optional<FirstFailure> FirstFailedCheck(const std::vector<ExpectationResult
                                              double run_end);
 
 // Runs `run` again (deterministic: the same run), and when a check fails fills DIR/<name>/:
-// trace.jsonl (as `dsloc run --trace`), run.mcap (as `dsloc run --mcap`), clip.mp4 (H.264, the clip_seconds before the first failed
-// check, cut at the start of the run), README.txt, and whatever add_files writes. The folder is
-// built under a temporary name and renamed into place (an older folder of the name is replaced).
-// Throws InputError when DIR cannot be written.
+// trace.jsonl (as `dsloc run --trace`), run.mcap (as `dsloc run --mcap`), clip.mp4 (H.264, the
+// clip_seconds before the first failed check, cut at the start of the run), README.txt, and
+// whatever add_files writes. The folder is built under a temporary name and renamed into place (an
+// older folder of the name is replaced). Throws InputError when DIR cannot be written.
 FailureArtifacts WriteFailureArtifacts(const std::string& dir, const ArtifactRun& run,
                                        const ArtifactOptions& options = {});
 

@@ -1,3 +1,5 @@
+// Diff-drive and omni kinematics: wheel rates from a twist and back, in-place turns, pure rotation.
+// Source: robots/diff_drive.h, robots/omni_drive.h.
 #include <gtest/gtest.h>
 
 #include <numbers>

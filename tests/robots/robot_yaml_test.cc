@@ -1,3 +1,5 @@
+// Robot files: the shipped robots load, beams from resolution, bad keys and values refused.
+// Source: robots/robot_yaml.h.
 #include "robots/robot_yaml.h"
 
 #include <gmock/gmock.h>

@@ -1,3 +1,5 @@
+// LimitTwist respects acceleration and speed limits and keeps a holonomic velocity's direction.
+// Source: robots/twist.h.
 #include "robots/twist.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Wheel odometry against the truth: exact wheels, wheel and wheelbase errors, slip, ticks, omni.
+// Source: robots/wheel_odometry.h.
 #include "robots/wheel_odometry.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Scenario expectations: strict reading, marking order, windows, pose error, measures, fail times.
+// Source: scenarios/expectations.h.
 #include "scenarios/expectations.h"
 
 #include <gmock/gmock.h>

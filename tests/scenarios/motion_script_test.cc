@@ -1,3 +1,5 @@
+// A motion script plays its segments in order, then stops or, when looping, starts again.
+// Source: scenarios/motion_script.h.
 #include "scenarios/motion_script.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Headless sim runs: the trace hash repeats per seed, matches a golden value, covers all state.
+// Source: scenarios/sim_run.h.
 #include "scenarios/sim_run.h"
 
 #include <gtest/gtest.h>

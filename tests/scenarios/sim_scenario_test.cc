@@ -1,3 +1,5 @@
+// Sim scenario files: the hall walk example expands its walkers; bad keys and values are refused.
+// Source: scenarios/sim_scenario.h.
 #include "scenarios/sim_scenario.h"
 
 #include <gmock/gmock.h>

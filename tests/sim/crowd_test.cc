@@ -1,3 +1,5 @@
+// Crowd: goal speed, radii, no overlaps, walls and robot stop walkers, gathering, spawning, groups.
+// Source: sim/crowd.h.
 #include "sim/crowd.h"
 
 #include <gtest/gtest.h>

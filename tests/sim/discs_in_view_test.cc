@@ -1,3 +1,5 @@
+// Discs in view: a beam's nearest disc equals Box2D's ray cast; low, far, enclosing discs ignored.
+// Source: sim/discs_in_view.h.
 #include "sim/discs_in_view.h"
 
 #include <gtest/gtest.h>

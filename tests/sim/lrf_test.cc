@@ -1,3 +1,5 @@
+// The simulated LRF: beam order and ranges, mounts, what it sees and not, noise and dropout rates.
+// Source: sim/lrf.h.
 #include "sim/lrf.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// The physics world: rasterised walls and exhibits, doors, bitmap edges, the nearest wall point.
+// Source: sim/physics_world.h.
 #include "sim/physics_world.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Simulated robot bodies: acceleration-limited drive, arcs, stops at walls, strafing, laser phases.
+// Source: sim/robot_body.h, sim/simulation.h.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// SpatialHash gives the double loop's neighbour pairs in its order and refuses a reach <= 0.
+// Source: sim/spatial_hash.h.
 #include "sim/spatial_hash.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Static geometry: ray casts equal Box2D's, edges seen both ways, a point per element, a size cap.
+// Source: sim/static_geometry.h.
 #include "sim/static_geometry.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Walker contacts: overlapping walkers separated sharing their closing speed, pushed off obstacles.
+// Source: sim/walker_contacts.h.
 #include "sim/walker_contacts.h"
 
 #include <gtest/gtest.h>

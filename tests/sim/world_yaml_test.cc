@@ -1,3 +1,5 @@
+// World files: the shipped worlds load as described, bad keys and values refused, bitmap worlds.
+// Source: sim/world_yaml.h.
 #include "sim/world_yaml.h"
 
 #include <gmock/gmock.h>

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace dsloc::testing_sweep {
@@ -24,6 +25,14 @@ inline std::string TestDir() {
 inline std::string Write(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
   return path;
+}
+
+// The whole file at `path` ("" when it cannot be read).
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // Jinny drives 0.9 m past two walkers in the exhibition hall, from a known pose.

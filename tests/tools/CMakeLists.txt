@@ -14,7 +14,7 @@ add_dependencies(dsloc_cli_tests dsloc)
 
 # dsloc sweep: CLI tests; shards through GNU parallel and through a single-node Slurm (exit 77:
 # skipped, with the reason in the test output); every shipped sweep spec must validate.
-dsloc_add_test(dsloc_cli_sweep_tests SOURCES cli_sweep_test.cc LIBS dsloc_core SQLite::SQLite3)
+dsloc_add_test(dsloc_cli_sweep_tests SOURCES cli_sweep_test.cc cli_sweep_report_test.cc LIBS dsloc_core SQLite::SQLite3)
 target_compile_definitions(dsloc_cli_sweep_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_cli_sweep_tests dsloc)
 foreach(script IN ITEMS sweep_parallel sweep_slurm)
@@ -69,6 +69,7 @@ dsloc_add_test(dsloc_bad_input_tests
     bad_input_output_cases.cc
     bad_input_render_cases.cc
     bad_input_scenario_cases.cc
+    bad_input_size_cases.cc
     bad_input_table_test.cc)
 target_compile_definitions(dsloc_bad_input_tests PRIVATE DSLOC_CLI="$<TARGET_FILE:dsloc>")
 add_dependencies(dsloc_bad_input_tests dsloc)

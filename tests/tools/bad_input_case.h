@@ -41,6 +41,7 @@ std::string WorldWith(const std::string& keys);
 std::vector<Case> OutputCases();
 std::vector<Case> RenderCases();
 std::vector<Case> CapCases();
+std::vector<Case> SizeCases();
 std::vector<Case> ScenarioCases();
 std::vector<Case> FileCases();
 std::vector<Case> CarmenCases();

@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 std::vector<Case> AllCases() {
   std::vector<Case> all;
-  for (auto part : {OutputCases, RenderCases, CapCases, ScenarioCases, FileCases, CarmenCases}) {
+  for (auto part :
+       {OutputCases, RenderCases, CapCases, SizeCases, ScenarioCases, FileCases, CarmenCases}) {
     for (Case& c : part()) all.push_back(std::move(c));
   }
   return all;

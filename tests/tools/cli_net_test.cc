@@ -1,3 +1,5 @@
+// `dsloc net`: DOT with a given marking, PNML to a file, bad markings and flags exiting 2.
+// Source: tools/cmd_net.h.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

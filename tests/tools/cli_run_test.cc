@@ -1,3 +1,5 @@
+// `dsloc run`: exit 0 or 1 by the expectations, JSON and trace output, bad input exiting 2.
+// Source: tools/cmd_run.h.
 #include "tests/support/cli_run.h"
 
 #include <gmock/gmock.h>

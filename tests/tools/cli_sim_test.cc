@@ -1,3 +1,5 @@
+// `dsloc sim`: one trace hash across processes, a JSONL trace, --help, bad input exiting 2.
+// Source: tools/cmd_sim.h.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+// Angle wrapping into [-pi, pi), SE(2) composition undone by its inverse, and point transforms.
+// Source: core/common/pose2.h.
 #include "core/common/pose2.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Rng streams: repeat per seed and name, a golden value, distribution moments; Fnv1a folds -0.
+// Source: core/common/random.h.
 #include "core/common/random.h"
 
 #include <gtest/gtest.h>

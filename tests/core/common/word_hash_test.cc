@@ -1,3 +1,5 @@
+// WordHash digests change with any bit, the word order or a string's bytes; -0 and NaNs fold.
+// Source: core/common/word_hash.h.
 #include "core/common/word_hash.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Line features: segment round trip, sensor-frame transform with range cull, a room's four walls.
+// Source: core/features/feature_map.h.
 #include "core/features/feature_map.h"
 
 #include <gmock/gmock.h>

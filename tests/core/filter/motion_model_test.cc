@@ -1,3 +1,5 @@
+// Odometry motion sampling: exact without noise, analytic moments (diff, omni), Predict's weights.
+// Source: core/filter/motion_model.h.
 #include "core/filter/motion_model.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// ParticleFilter: bad parameters, degenerate weights, best, resampling, roughening, augmented MCL.
+// Source: core/filter/particle_filter.h.
 #include "core/filter/particle_filter.h"
 
 #include <gmock/gmock.h>

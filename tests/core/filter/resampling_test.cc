@@ -1,3 +1,5 @@
+// Weight normalisation guards, low-variance resampling counts and the effective sample size.
+// Source: core/filter/resampling.h.
 #include "core/filter/resampling.h"
 
 #include <gtest/gtest.h>

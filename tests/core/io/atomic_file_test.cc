@@ -1,3 +1,5 @@
+// Atomic writes via files, devices, FIFOs and symlinks; all-or-none batches; no output on an input.
+// Source: core/io/atomic_file.h, core/io/output_batch.h.
 #include "core/io/atomic_file.h"
 
 #include <gmock/gmock.h>

@@ -1,3 +1,5 @@
+// Feature map files: a save/load round trip, and bad entries refused naming the file and key path.
+// Source: core/io/feature_map_io.h.
 #include "core/io/feature_map_io.h"
 
 #include <gmock/gmock.h>

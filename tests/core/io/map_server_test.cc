@@ -1,3 +1,5 @@
+// map_server maps: trinary loading (row flip, yaw, negate, ASCII PGM), round trip, and refusals.
+// Source: core/io/map_server.h.
 #include "core/io/map_server.h"
 
 #include <gmock/gmock.h>

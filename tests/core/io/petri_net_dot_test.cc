@@ -1,3 +1,5 @@
+// Petri net DOT drawing: tokens, clusters, enabled transitions, weights, determinism, Graphviz.
+// Source: core/io/petri_net_dot.h.
 #include "core/io/petri_net_dot.h"
 
 #include <gmock/gmock.h>

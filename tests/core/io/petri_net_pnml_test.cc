@@ -1,3 +1,5 @@
+// PNML export: a well-formed ptnet with its marking and arcs, weights as inscriptions, escaping.
+// Source: core/io/petri_net_pnml.h.
 #include "core/io/petri_net_pnml.h"
 
 #include <gmock/gmock.h>

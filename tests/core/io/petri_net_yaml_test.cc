@@ -1,3 +1,5 @@
+// The YAML net loader: a valid net read whole, and each malformed net refused at its file:line:col.
+// Source: core/io/petri_net_yaml.h.
 #include "core/io/petri_net_yaml.h"
 
 #include <gmock/gmock.h>

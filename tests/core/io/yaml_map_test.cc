@@ -1,3 +1,5 @@
+// YamlMap: typed getters; errors for unknown, duplicate, missing, mistyped, out-of-range keys.
+// Source: core/io/yaml_map.h.
 #include "core/io/yaml_map.h"
 
 #include <gmock/gmock.h>
@@ -45,7 +47,8 @@ TEST(YamlMap, UnknownKeyListsOptionalSectionsThatAreAbsent) {
 
 TEST(YamlMap, RejectsWrongTypeNegativeAndNonFinite) {
   YamlMap m = Parse("a: fast\nb: -1\nc: .inf\nd: .nan\nsub: {x: [1, 2, 3]}\n");
-  EXPECT_THAT(ErrorOf([&] { m.Number("a"); }), HasSubstr("a: expected a finite number, got 'fast'"));
+  EXPECT_THAT(ErrorOf([&] { m.Number("a"); }),
+              HasSubstr("a: expected a finite number, got 'fast'"));
   EXPECT_THAT(ErrorOf([&] { m.Number("b", Range::Positive()); }), HasSubstr("> 0, got '-1'"));
   EXPECT_THAT(ErrorOf([&] { m.Number("c"); }), HasSubstr("3:4: c: expected a finite number"));
   EXPECT_THAT(ErrorOf([&] { m.Number("d"); }), HasSubstr("d: expected"));
@@ -75,7 +78,9 @@ TEST(YamlMap, MissingFileAndMalformedYaml) {
 
 TEST(YamlMap, ChoiceListsAllowedValues) {
   YamlMap m = Parse("drive: tracked\n");
-  EXPECT_THAT(ErrorOf([&] { m.Choice("drive", {"diff", "omni"}, "diff"); }),
+  EXPECT_THAT(ErrorOf([&] {
+                m.Choice("drive", {"diff", "omni"}, "diff");
+              }),
               HasSubstr("expected one of {diff, omni}, got 'tracked'"));
 }
 

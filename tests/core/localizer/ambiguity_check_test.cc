@@ -1,3 +1,5 @@
+// Ambiguity check: a margin at a unique true pose, none at a wrong pose or a twin; bad params.
+// Source: core/localizer/ambiguity_check.h.
 #include "core/localizer/ambiguity_check.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Occupancy grid cell lookup and cell centres, with and without origin yaw; bad geometry refused.
+// Source: core/map/occupancy_grid.h.
 #include "core/map/occupancy_grid.h"
 
 #include <gtest/gtest.h>

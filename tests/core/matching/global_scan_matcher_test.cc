@@ -1,3 +1,5 @@
+// The global scan matcher: the pose over the whole map, min score, exclusion, window, bad params.
+// Source: core/matching/global_scan_matcher.h.
 #include "core/matching/global_scan_matcher.h"
 
 #include <gtest/gtest.h>

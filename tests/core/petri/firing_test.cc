@@ -1,3 +1,5 @@
+// P/T net firing: weighted and read arcs, disabled-firing and invariant errors, events, quiescence.
+// Source: core/petri/firing.h.
 #include "core/petri/firing.h"
 
 #include <gmock/gmock.h>

@@ -1,5 +1,5 @@
-// The localization net (core/petri/README.md): the paper's marking sequences and an exhaustive check of the
-// action rules over every situation and every starting action marking.
+// The localization net (core/petri/README.md): the paper's marking sequences and an exhaustive
+// check of the action rules over every situation and every starting action marking.
 #include "core/petri/localization_net.h"
 
 #include <gmock/gmock.h>

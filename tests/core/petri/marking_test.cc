@@ -1,3 +1,5 @@
+// Markings: built from place names, formatted, and the one-token-per-category check's messages.
+// Source: core/petri/marking.h.
 #include "core/petri/marking.h"
 
 #include <gmock/gmock.h>

@@ -1,3 +1,5 @@
+// NetState: a bad initial marking refused, events and settling logged in order, livelock reported.
+// Source: core/petri/net_state.h.
 #include "core/petri/net_state.h"
 
 #include <gmock/gmock.h>

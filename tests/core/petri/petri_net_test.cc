@@ -1,3 +1,5 @@
+// PetriNet: id and category lookup; bad ids, arcs and categories refused; unbalanced transitions.
+// Source: core/petri/petri_net.h.
 #include "core/petri/petri_net.h"
 
 #include <gmock/gmock.h>

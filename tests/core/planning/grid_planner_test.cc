@@ -1,3 +1,5 @@
+// A* grid planning: a clear path through a wall's gap, none to blocked goals, an inflated start.
+// Source: core/planning/grid_planner.h.
 #include "core/planning/grid_planner.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// The path follower brings diff-drive and holonomic robots to the goal, turns in place when behind.
+// Source: core/planning/path_follower.h.
 #include "core/planning/path_follower.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Free distance ahead; the random explorer drives in the open, turns when blocked, repeats by seed.
+// Source: core/planning/random_explorer.h, core/planning/free_space.h.
 #include "core/planning/random_explorer.h"
 
 #include <gtest/gtest.h>

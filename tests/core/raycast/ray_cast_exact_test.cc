@@ -1,3 +1,5 @@
+// The exact ray caster: hand-computed ranges, max range, walls, grid yaw, batch equal to Range().
+// Source: core/raycast/ray_cast_exact.h.
 #include "core/raycast/ray_cast_exact.h"
 
 #include <gtest/gtest.h>

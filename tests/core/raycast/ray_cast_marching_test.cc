@@ -1,3 +1,5 @@
+// The marching ray caster: ranges within a cell, error against the exact caster, batch = Range().
+// Source: core/raycast/ray_cast_marching.h.
 #include "core/raycast/ray_cast_marching.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Strip-table ray caster: hand-computed ranges, edge cases, yaw, batch = Range(), error vs exact.
+// Source: core/raycast/ray_cast_strip_table.h.
 #include "core/raycast/ray_cast_strip_table.h"
 
 #include <gtest/gtest.h>

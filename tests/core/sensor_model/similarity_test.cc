@@ -1,3 +1,5 @@
+// Named similarities peak at the true pose; RISF's sum, ASF's heading, no underflow, name lookup.
+// Source: core/sensor_model/similarity.h.
 #include "core/sensor_model/similarity.h"
 
 #include <gmock/gmock.h>

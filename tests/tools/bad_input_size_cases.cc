@@ -1,0 +1,148 @@
+// Bad-input table, caps on memory: beams, map cells and resolutions, tolerances, YAML nesting and
+// file size are refused above their stated caps. Source: dsloc input rules (scenarios/README.md).
+#include <string>
+
+#include "tests/tools/bad_input_case.h"
+
+namespace dsloc::bad_input {
+namespace {
+
+std::string Nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+
+std::string BlockNested(int depth) {
+  std::string s;
+  for (int i = 0; i < depth; ++i) s += std::string(2 * i, ' ') + "k" + std::to_string(i) + ":\n";
+  return s + std::string(2 * depth, ' ') + "v: 1\n";
+}
+
+}  // namespace
+
+std::vector<Case> SizeCases() {
+  return {
+      {"cap",
+       "laser_resolution_1e_7",
+       {{"bot.yaml",
+         RobotWith("{radius: 0.3}", "  - {name: f, pose: [0, 0, 0], resolution_deg: 1e-7}\n")}},
+       "",
+       "sim sim.yaml",
+       2,
+       "at most 3600 beams per scan"},
+      {"cap",
+       "laser_resolution_360_0_01",
+       {{"bot.yaml", RobotWith("{radius: 0.3}",
+                               "  - {name: f, pose: [0, 0, 0], fov_deg: 360, "
+                               "resolution_deg: 0.01}\n")}},
+       "",
+       "sim sim.yaml",
+       2,
+       "resolution_deg: expected at most 3600 beams"},
+      {"cap",
+       "map_build_resolution_1e_6",
+       {},
+       "",
+       "map build log.log -o m.yaml --resolution 1e-6",
+       2,
+       "expected a number in [0.01, 1] m per cell",
+       {},
+       {"m.yaml", "m.pgm"}},
+      {"cap",
+       "map_build_resolution_0",
+       {},
+       "",
+       "map build log.log -o m.yaml --resolution 0",
+       2,
+       "expected a number in [0.01, 1] m per cell, got '0'",
+       {},
+       {"m.yaml"}},
+      {"cap",
+       "map_build_resolution_5",
+       {},
+       "",
+       "map build log.log -o m.yaml --resolution 5",
+       2,
+       "[0.01, 1]"},
+      {"cap",
+       "map_build_resolution_word",
+       {},
+       "",
+       "map build log.log -o m.yaml --resolution x",
+       2,
+       "[0.01, 1]"},
+      {"cap",
+       "map_compare_tolerance_1e9",
+       {},
+       "",
+       "map compare map.yaml map.yaml --tolerance 1e9",
+       2,
+       "expected a number in [0, 20] cells"},
+      {"cap",
+       "map_compare_tolerance_21",
+       {},
+       "",
+       "map compare map.yaml map.yaml --tolerance 21",
+       2,
+       "[0, 20] cells"},
+      {"cap",
+       "map_compare_tolerance_negative",
+       {},
+       "",
+       "map compare map.yaml map.yaml --tolerance=-1",
+       2,
+       "[0, 20] cells"},
+      {"cap",
+       "map_resolution_key_0_001",
+       {{"l.yaml", SimWith("start: [2, 2, 0]\nduration: 2\nlocalization: {initial_pose: known, "
+                           "map_resolution: 0.001}\nexpect: {}\n")}},
+       "",
+       "run l.yaml",
+       2,
+       "localization.map_resolution: expected a number in [0.01, 1]"},
+      {"cap",
+       "world_grid_above_cell_cap",
+       {{"big.yaml", "name: big\nboundary: [[0, 0], [9000, 0], [9000, 9000], [0, 9000]]\n"},
+        {"l.yaml",
+         "world: big.yaml\nrobot: bot.yaml\nstart: [2, 2, 0]\nduration: 1\n"
+         "localization: {initial_pose: known, map_resolution: 0.01}\nexpect: {}\n"}},
+       "",
+       "run l.yaml",
+       2,
+       "above the cap of 25000000 cells"},
+      {"cap",
+       "pgm_header_above_cell_cap",
+       {{"map.pgm", "P5\n65536 65536\n255\n"}},
+       "",
+       "map compare map.yaml map.yaml",
+       2,
+       "above the cap of 25000000 cells"},
+      {"cap",
+       "yaml_flow_nesting_100",
+       {{"s.yaml", SimWith("x: " + Nested(100) + "\n")}},
+       "",
+       "sim s.yaml",
+       2,
+       "nesting deeper than 64 levels"},
+      {"cap",
+       "yaml_flow_nesting_5000",
+       {{"s.yaml", "x: " + Nested(5000) + "\n"}},
+       "",
+       "sim s.yaml",
+       2,
+       "nesting deeper than 64 levels"},
+      {"cap",
+       "yaml_block_nesting_100",
+       {{"s.yaml", BlockNested(100)}},
+       "",
+       "sim s.yaml",
+       2,
+       "nesting deeper than 64 levels"},
+      {"cap",
+       "yaml_file_above_16_mib",
+       {},
+       "head -c 17000000 /dev/zero | tr '\\0' ' ' > s.yaml",
+       "sim s.yaml",
+       2,
+       "above the cap of 16777216 bytes"},
+  };
+}
+
+}  // namespace dsloc::bad_input
