@@ -10,6 +10,7 @@
 #include "core/features/feature_map.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "core/matching/scan_odometry.h"
 #include "sim/trace_format.h"
 
 namespace dsloc {
@@ -31,8 +32,17 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   std::vector<UpdateRecord> records;          // every scan, for the published-error figures
   records.reserve(src.inputs.size());
   out.rows.reserve(src.inputs.size());
+  out.motion_from_scans =
+      options.motion == ReplayMotion::kScans ||
+      (options.motion == ReplayMotion::kAuto && src.log_report && !src.log_report->odometry.usable);
+  std::optional<ScanOdometry> scan_odometry;
+  if (out.motion_from_scans) scan_odometry.emplace(map, params.laser_in_base);
+  std::optional<Pose2> estimate;  // the last estimate while the localizer had a position
   for (std::size_t i = 0; i < src.inputs.size(); ++i) {
-    const LocalizerStep s = loc.Update(src.inputs[i].odometry, src.inputs[i].scan);
+    const Pose2 odometry =
+        scan_odometry ? scan_odometry->Next(src.inputs[i].scan, estimate) : src.inputs[i].odometry;
+    const LocalizerStep s = loc.Update(odometry, src.inputs[i].scan);
+    estimate = s.position ? std::optional<Pose2>(s.best) : std::nullopt;
     const double t = src.times[i];
     if (options.on_scan) options.on_scan(i, s, loc);
     if (out.timeline.empty() || s.marking != out.timeline.back().marking) {

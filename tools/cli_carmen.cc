@@ -77,6 +77,10 @@ Json CarmenReportJson(const CarmenReadReport& r) {
                      {"distinct_scan_times", t.distinct_scan_times},
                      {"distinct_odometry_times", t.distinct_odometry_times},
                      {"decision", t.decision}};
+  j["odometry"] = {{"usable", r.odometry.usable},
+                   {"messages", r.odometry.messages},
+                   {"scans", r.odometry.scans},
+                   {"decision", r.odometry.decision}};
   const CarmenRangeReport& m = r.range;
   j["range"] = {{"range_max_m", JsonFixed(m.range_max_m, 4)},
                 {"source", m.source},
@@ -112,7 +116,8 @@ void PrintCarmenReport(std::ostream& out, const std::string& input, const Carmen
     out << "\n  laser (" << g.beams << " beams): " << g.decision;
   }
   out << "\n  maximum range: " << r.range.decision << "\n  laser offset: " << r.laser_offset
-      << "\n  timestamps: " << r.timestamps.decision << "\n";
+      << "\n  timestamps: " << r.timestamps.decision << "\n  odometry: " << r.odometry.decision
+      << "\n";
   for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
 }
 

@@ -24,6 +24,7 @@ struct ReplayCliOptions {
   McapCliOptions mcap;
   std::optional<std::uint64_t> seed;  // default 1
   bool features = false, json = false, quiet = false;
+  std::string motion = "auto";
   CarmenCliOptions log_options;
 };
 
@@ -63,6 +64,9 @@ int RunReplay(const ReplayCliOptions& o) {
   ReplayOptions ro;  // bad parameters fail before the log is read
   ro.seed = o.seed.value_or(1);
   ro.features = o.features;
+  ro.motion = o.motion == "odometry" ? ReplayMotion::kOdometry
+              : o.motion == "scans"  ? ReplayMotion::kScans
+                                     : ReplayMotion::kAuto;
   if (!o.localization.empty()) {
     const ReplayLocalization l =
         LoadReplayLocalization(o.localization, ro.params, MapSourceDrive(o.log));
@@ -99,6 +103,7 @@ int RunReplay(const ReplayCliOptions& o) {
     }
     Json j;
     j["scans"] = r.scans;
+    j["motion"] = r.motion_from_scans ? "scans" : "odometry";
     if (src.log_report) j["log"] = CarmenReportJson(*src.log_report);
     j["first_p16_s"] = r.first_p16_s ? JsonFixed(*r.first_p16_s, 3) : Json(nullptr);
     j["error_after_p16"] = ErrorJson(e);
@@ -112,6 +117,7 @@ int RunReplay(const ReplayCliOptions& o) {
                 << "  error " << Fixed(c.error_m, 2) << " m\n";
     }
     std::cout << "scans        " << r.scans << "\n"
+              << "motion       " << (r.motion_from_scans ? "from the scans" : "odometry") << "\n"
               << "first P16    " << (r.first_p16_s ? Fixed(*r.first_p16_s, 2) + " s" : "never")
               << "\n"
               << "error after first P16 (" << e.count << " scans): " << ErrorLine(e) << "\n"
@@ -134,6 +140,11 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
                 "initial_pose: known starts at the log's first reference pose, feature_map: "
                 "true is --features, map_resolution is refused)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");
+  c->add_option("--motion", o->motion,
+                "motion between scans: auto (the scans when the log's odometry is too sparse: "
+                "fewer ODOM messages than half the scans), odometry, or scans (matched against "
+                "the previous scan, then against the map around the estimate)")
+      ->check(CLI::IsMember({"auto", "odometry", "scans"}));
   AddCarmenOptions(c, o->log_options);
   c->add_option("--trajectory", o->trajectory,
                 "Write a CSV of every scan: marking, position source, published pose, estimate, "

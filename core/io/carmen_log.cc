@@ -30,6 +30,20 @@ Pose2 InterpolateOdometry(const std::vector<CarmenOdometry>& odo, double t) {
 
 namespace {
 
+// At least one ODOM message per two scans, or none (the laser messages' robot poses serve).
+CarmenOdometryReport OdometryUse(int messages, int scans) {
+  CarmenOdometryReport r;
+  r.messages = messages;
+  r.scans = scans;
+  r.usable = messages == 0 || 2 * messages >= scans;
+  const std::string counts =
+      std::to_string(messages) + " ODOM messages for " + std::to_string(scans) + " scans";
+  r.decision = messages == 0 ? "no ODOM messages: the laser messages' robot poses"
+               : r.usable    ? "used (" + counts + ")"
+                             : "too sparse to predict the motion between scans: " + counts;
+  return r;
+}
+
 // The laser geometry, maximum range and timestamps decided over the whole log, into `log`.
 void Assemble(carmen_detail::RawLog& raw, const std::string& name, const CarmenReadOptions& options,
               CarmenLog& log) {
@@ -72,6 +86,9 @@ void Assemble(carmen_detail::RawLog& raw, const std::string& name, const CarmenR
                                           : s.scan.robot_pose;
     log.scans.push_back(std::move(s.scan));
   }
+  report.odometry =
+      OdometryUse(static_cast<int>(log.odometry.size()), static_cast<int>(log.scans.size()));
+  if (!report.odometry.usable) report.warnings.push_back("odometry " + report.odometry.decision);
   for (const auto& [key, p] : raw.params) {
     report.params_used.push_back({key, p.value, p.line, carmen_detail::Meaning(key)});
     double v = 0.0;

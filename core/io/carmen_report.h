@@ -49,6 +49,16 @@ struct CarmenTimestampReport {
   std::string decision;  // in words
 };
 
+// Whether the log's odometry can predict the motion between scans: ODOM messages must number at
+// least half the scans (fewer leave most scans without a motion of their own). A log without ODOM
+// lines has the laser messages' robot poses as its odometry.
+struct CarmenOdometryReport {
+  bool usable = true;
+  int messages = 0;      // ODOM messages used (pose echoes not counted)
+  int scans = 0;         // front laser scans
+  std::string decision;  // in words
+};
+
 struct CarmenRangeReport {
   double range_max_m = 0.0;       // readings at or beyond it are "no return"
   std::string source;             // "PARAM robot_front_laser_max (line 7)", "--max-range", ...
@@ -67,6 +77,7 @@ struct CarmenReadReport {
   std::vector<CarmenOverride> overrides;
   std::vector<CarmenLaserGeometry> laser;  // one per beam count of the front laser
   CarmenTimestampReport timestamps;
+  CarmenOdometryReport odometry;
   CarmenRangeReport range;
   std::string laser_offset;  // what was done with the laser offset, in words
   std::vector<std::string> warnings;

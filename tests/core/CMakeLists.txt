@@ -13,6 +13,7 @@ dsloc_add_test(dsloc_core_tests SANITIZE
     filter/sample_mode_test.cc
     map/occupancy_grid_test.cc
     matching/global_scan_matcher_test.cc
+    matching/scan_odometry_test.cc
     raycast/grid_walk_test.cc
     raycast/ray_cast_exact_test.cc
     raycast/march_test.cc

@@ -20,15 +20,10 @@ namespace {
 using testing_cli::RunCli;
 namespace fs = std::filesystem;
 
-// Which of the bars a (log, seed) is measured to meet (core/MAPPING.md, "Replay of the real
-// logs"). A case that misses some is pinned: the bars it meets are asserted, and it fails the
-// day it meets all of them (then it moves to the passing cases).
+// One log and seed; every case is asserted on all the bars.
 struct ReplayCase {
   const char* log;
   int seed;
-  bool early = true;      // first correct publication within the first 25 % of the scans
-  bool share = true;      // >= 80 % of the scans published from it on
-  bool within_1m = true;  // no published pose more than 1 m off
 };
 
 void PrintTo(const ReplayCase& c, std::ostream* os) { *os << c.log << "/" << c.seed; }
@@ -99,9 +94,14 @@ TEST_P(RealLogReplay, LocalisesFromAnUnknownStart) {
   const auto r1 = RunCli("map build " + log.string() + " -o " + ref + " --poses reference");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   const std::string params = std::string(DSLOC_SOURCE_DIR) + "/scenarios/replay/carmen_logs.yaml";
-  const auto r = RunCli("replay " + log.string() + " --map " + ref + " --localization " + params +
-                        " --seed " + std::to_string(c.seed) + " --quiet --trajectory " + csv);
+  const auto r =
+      RunCli("replay " + log.string() + " --map " + ref + " --localization " + params + " --seed " +
+             std::to_string(c.seed) + " --quiet --json --trajectory " + csv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Orebro's 18 ODOM messages for 237 scans: the motion comes from the scans; elsewhere from
+  // the log's odometry.
+  const std::string motion = std::string(c.log) == "orebro" ? "scans" : "odometry";
+  EXPECT_NE(r.out.find("\"motion\":\"" + motion + "\""), std::string::npos) << r.out.substr(0, 80);
   const ReplayFigures f = Figures(csv);
   ASSERT_GT(f.scans, 0u);
   const bool early = f.first_correct.has_value() && *f.first_correct <= f.scans / 4;
@@ -109,20 +109,9 @@ TEST_P(RealLogReplay, LocalisesFromAnUnknownStart) {
             << (f.first_correct ? std::to_string(*f.first_correct) : "never") << " of " << f.scans
             << ", " << 100.0 * f.share_after << " % published after it, worst published error "
             << f.worst_published_m << " m\n";
-  const bool share = f.share_after >= 0.8, within_1m = f.worst_published_m <= 1.0;
-  if (c.early) {
-    EXPECT_TRUE(early) << "first correct publication not within the first 25 %";
-  }
-  if (c.share) {
-    EXPECT_TRUE(share) << 100.0 * f.share_after << " % published";
-  }
-  if (c.within_1m) {
-    EXPECT_TRUE(within_1m) << f.worst_published_m << " m";
-  }
-  if (!(c.early && c.share && c.within_1m)) {
-    EXPECT_FALSE(early && share && within_1m)
-        << tag << " now meets the bars: move it to the passing cases";
-  }
+  EXPECT_TRUE(early) << "first correct publication not within the first 25 %";
+  EXPECT_GE(f.share_after, 0.8) << "share of the scans published after the first correct one";
+  EXPECT_LE(f.worst_published_m, 1.0) << "worst published error (m)";
 }
 
 std::vector<ReplayCase> Cases() {
@@ -130,11 +119,7 @@ std::vector<ReplayCase> Cases() {
   for (const char* log : {"intel", "aces", "freiburg-101", "freiburg-079", "seattle", "belgioioso",
                           "orebro", "infinite-corridor"}) {
     for (int seed = 1; seed <= 5; ++seed) {
-      ReplayCase c{log, seed};
-      // No odometry to track with: the first correct publication comes late or never, and
-      // little is published after it; what is published is right.
-      if (std::string(log) == "orebro") c.early = c.share = false;
-      out.push_back(c);
+      out.push_back({log, seed});
     }
   }
   return out;

@@ -1,6 +1,7 @@
 // Tests of what the CARMEN reader reports and decides: message counts, PARAMs used and
 // overridden, the field of view against beams and resolution (radians recognised, disagreement
-// refused), unusable timestamps replaced by message order, a maximum-range PARAM below readings.
+// refused), unusable timestamps replaced by message order, a maximum-range PARAM below readings,
+// odometry too sparse to predict the motion.
 // Source: core/io/carmen_report.h; CARMEN logger formats.
 #include <gtest/gtest.h>
 
@@ -247,6 +248,27 @@ TEST(CarmenReport, OdometryRepeatingTheLaserPoseIsIgnoredAndCounted) {
   EXPECT_EQ(l.report.messages.at("ODOM").ignored, 1);
   EXPECT_EQ(l.report.messages.at("ODOM repeating the laser pose before it").ignored, 1);
   EXPECT_NEAR(l.scans[0].odometry.x, 0.5, 1e-12);  // halfway from 0 (t 0.5) to 1 (t 1.5)
+}
+
+// Two ODOM messages for ten scans cannot give each scan a motion of its own: reported unusable
+// (replay then takes the motion from the scans); one per scan, or none at all, is usable.
+TEST(CarmenReport, OdometryFewerThanHalfTheScansIsReportedUnusable) {
+  std::string sparse, dense, none;
+  for (int i = 0; i < 10; ++i) {
+    const std::string t = std::to_string(i + 1) + ".0", scan = Flaser(181, 0.1 * i, t);
+    sparse += scan + (i % 5 == 0 ? Odom(0.1 * i + 0.01, t) : "");
+    dense += scan + Odom(0.1 * i + 0.01, t);
+    none += scan;
+  }
+  const CarmenOdometryReport s = ParseCarmenLog(sparse, "t.log").report.odometry;
+  EXPECT_FALSE(s.usable);
+  EXPECT_EQ(s.messages, 2);
+  EXPECT_EQ(s.scans, 10);
+  EXPECT_TRUE(HasWarning(ParseCarmenLog(sparse, "t.log").report, "2 ODOM messages for 10 scans"));
+  EXPECT_TRUE(ParseCarmenLog(dense, "t.log").report.odometry.usable);
+  const CarmenOdometryReport n = ParseCarmenLog(none, "t.log").report.odometry;
+  EXPECT_TRUE(n.usable);
+  EXPECT_NE(n.decision.find("no ODOM messages"), std::string::npos) << n.decision;
 }
 
 TEST(CarmenReport, ALaterParamOverridesAnEarlierOneAndIsReported) {

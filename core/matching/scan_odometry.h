@@ -1,0 +1,47 @@
+// Odometry from the laser alone: each scan matched against the map around the robot's last
+// estimate, or against the scan before it. Source: Hess et al. (2016) branch and bound (Sec. V).
+#pragma once
+
+#include <optional>
+
+#include "core/common/laser_scan.h"
+#include "core/common/pose2.h"
+#include "core/map/occupancy_grid.h"
+#include "core/matching/global_scan_matcher.h"
+
+namespace dsloc {
+
+// The search window holds the largest motion between two scans the odometry can follow.
+struct ScanOdometryParams {
+  double window_xy = 3.5;     // m, each axis, in (0, 10]
+  double window_theta = 1.4;  // rad, in (0, pi]
+  int max_points = 90;        // scan points matched, in [1, 10000]
+};
+
+// Throws std::invalid_argument naming the key for non-finite or out-of-range values.
+void ValidateScanOdometryParams(const ScanOdometryParams& p);
+
+class ScanOdometry {
+ public:
+  ScanOdometry(const OccupancyGrid& map, const Pose2& laser_in_base,
+               const ScanOdometryParams& p = {});
+
+  // The odometry pose at `scan` (the first scan: the origin): the pose at the previous scan
+  // moved by the motion between the two. With `estimate` (the robot's pose at the previous scan)
+  // the scan is matched against the map within the window around it, and the motion takes the
+  // estimate to the match; without, the scan is matched against the previous scan's end points
+  // (up to 25 m) within the window. No match: no motion.
+  Pose2 Next(const LaserScan& scan, const std::optional<Pose2>& estimate);
+
+ private:
+  // The motion from the previous scan's pose to this one's, seen from the previous scan.
+  std::optional<Pose2> MotionFromPreviousScan(const LaserScan& scan) const;
+
+  ScanOdometryParams p_;
+  Pose2 laser_in_base_;
+  GlobalScanMatcher map_matcher_;
+  std::optional<LaserScan> previous_;
+  Pose2 odometry_;
+};
+
+}  // namespace dsloc
