@@ -44,7 +44,7 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
     const LocalizerStep s = loc.Update(odometry, src.inputs[i].scan);
     estimate = s.position ? std::optional<Pose2>(s.best) : std::nullopt;
     const double t = src.times[i];
-    if (options.on_scan) options.on_scan(i, s, loc);
+    if (options.on_scan) options.on_scan(i, odometry, s, loc);
     if (out.timeline.empty() || s.marking != out.timeline.back().marking) {
       out.timeline.push_back({t, i, s.marking, Distance(s.best, src.reference[i])});
     }

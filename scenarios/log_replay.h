@@ -66,9 +66,11 @@ struct ReplayOptions {
   ReplayMotion motion = ReplayMotion::kAuto;
   // Called after every 100th scan with (scans done, scans in the source).
   std::function<void(std::size_t done, std::size_t total)> progress;
-  // Called after the update of every scan (index into the source) with its step and the
-  // localizer (samples, net log); read only.
-  std::function<void(std::size_t scan, const LocalizerStep&, const DiscreteStatusLocalizer&)>
+  // Called after the update of every scan (index into the source) with the odometry pose the
+  // localizer was given (the source's, or the one from the scans), its step and the localizer
+  // (samples, net log); read only.
+  std::function<void(std::size_t scan, const Pose2& odometry, const LocalizerStep&,
+                     const DiscreteStatusLocalizer&)>
       on_scan;
 };
 

@@ -73,11 +73,10 @@ ReplayResult WriteReplayMcap(const std::string& path, const MapSource& source,
   McapRecorder recorder(path, mcap);
   recorder.Map(map);
   auto before = std::move(options.on_scan);
-  options.on_scan = [&](std::size_t i, const LocalizerStep& step,
+  options.on_scan = [&](std::size_t i, const Pose2& odometry, const LocalizerStep& step,
                         const DiscreteStatusLocalizer& loc) {
-    if (before) before(i, step, loc);
+    if (before) before(i, odometry, step, loc);
     const std::uint64_t ns = SecondsNs(source.times[i]);
-    const Pose2& odometry = source.inputs[i].odometry;
     recorder.Localizer(ns, step, loc, odometry);
     recorder.Pose(ns, "/pose/reference", source.reference[i]);
     recorder.Pose(ns, "/pose/odometry", odometry, "odom");
