@@ -32,9 +32,7 @@ ReplayResult ReplayLog(const MapSource& src, const OccupancyGrid& map,
   std::vector<UpdateRecord> records;          // every scan, for the published-error figures
   records.reserve(src.inputs.size());
   out.rows.reserve(src.inputs.size());
-  out.motion_from_scans =
-      options.motion == ReplayMotion::kScans ||
-      (options.motion == ReplayMotion::kAuto && src.log_report && !src.log_report->odometry.usable);
+  out.motion_from_scans = MotionFromScans(src, options.motion);
   std::optional<ScanOdometry> scan_odometry;
   if (out.motion_from_scans) scan_odometry.emplace(map, params.laser_in_base);
   std::optional<Pose2> estimate;  // the last estimate while the localizer had a position

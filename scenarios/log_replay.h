@@ -51,19 +51,15 @@ struct ReplayResult {
   std::vector<ReplayScanRow> rows;  // every scan
 };
 
-// Where the motion between scans comes from: the log's odometry, or the scans themselves
-// (core/matching/scan_odometry.h: against the previous scan until the localizer has a position,
-// then against the map around its estimate); kAuto takes the scans when the reader found the
-// log's odometry too sparse (CarmenOdometryReport).
-enum class ReplayMotion { kAuto, kOdometry, kScans };
-
 struct ReplayOptions {
   LocalizerParams params;  // laser_in_base is taken from the source
   bool features = false;   // extract a feature map from `map` (ASF, P1/P9)
   // Start around the source's first reference pose (t14 -> P14) instead of uniform (P17).
   bool initial_pose_known = false;
   std::uint64_t seed = 1;
-  ReplayMotion motion = ReplayMotion::kAuto;
+  // From the scans: against the previous scan until the localizer has a position, then against
+  // the map around its estimate (core/matching/scan_odometry.h).
+  MotionSource motion = MotionSource::kAuto;
   // Called after every 100th scan with (scans done, scans in the source).
   std::function<void(std::size_t done, std::size_t total)> progress;
   // Called after the update of every scan (index into the source) with the odometry pose the

@@ -2,9 +2,28 @@
 // Source: Lee & Chung (2006) Sec. II-C and Fig. 5; core/MAPPING.md.
 #include "scenarios/map_build.h"
 
+#include "core/matching/scan_odometry.h"
 #include "sim/trace_format.h"
 
 namespace dsloc {
+namespace {
+
+// The inputs with each scan's odometry replaced by the chained motions between the scans (no
+// match: no motion).
+std::vector<MapInput> WithMotionFromScans(std::vector<MapInput> inputs, const Pose2& laser_mount) {
+  Pose2 odometry;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (i > 0) {
+      const std::optional<Pose2> m =
+          MotionBetweenScans(inputs[i - 1].scan, inputs[i].scan, laser_mount);
+      if (m) odometry = odometry * *m;
+    }
+    inputs[i].odometry = odometry;
+  }
+  return inputs;
+}
+
+}  // namespace
 
 MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o) {
   MapBuilderParams p;
@@ -21,7 +40,10 @@ MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o
     out.map.poses = src.reference;
     out.map.grid = GridFromPoses(src.inputs, out.map.poses, p);
   } else {
-    out.map = BuildMap(src.inputs, p, o.progress);
+    out.motion_from_scans = p.registration && MotionFromScans(src, o.motion);
+    out.map = out.motion_from_scans
+                  ? BuildMap(WithMotionFromScans(src.inputs, src.laser_mount), p, o.progress)
+                  : BuildMap(src.inputs, p, o.progress);
   }
   out.ate = CompareTrajectories(out.map.poses, src.reference);
   if (src.truth) {

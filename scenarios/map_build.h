@@ -22,7 +22,10 @@ struct MapBuildOptions {
   bool loop_closure = true;      // false: the front end's poses, no pose graph
   std::string matcher = "field";
   double resolution = 0.05;  // m per cell
-  MapProgress progress;      // of the registration
+  // The registration's prediction: the source's odometry, or each scan's motion matched against
+  // the scan before it (core/matching/scan_odometry.h). Without registration: the odometry.
+  MotionSource motion = MotionSource::kAuto;
+  MapProgress progress;  // of the registration
 };
 
 struct MapBuildReport {
@@ -30,6 +33,7 @@ struct MapBuildReport {
   TrajectoryError ate;                // built poses vs the reference poses
   std::optional<MapAgreement> truth;  // simulated runs: occupied cells vs the true map
   std::size_t phantom_cells = 0;      // occupied cells farther than 2 truth cells from any obstacle
+  bool motion_from_scans = false;     // the registration predicted from the scans' motion
 };
 
 // The map frame is the reference frame at the first scan, so that maps and trajectories compare

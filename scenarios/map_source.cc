@@ -85,4 +85,9 @@ std::vector<std::string> MapSourceFiles(const std::string& path) {
   return {path};
 }
 
+bool MotionFromScans(const MapSource& source, MotionSource choice) {
+  return choice == MotionSource::kScans || (choice == MotionSource::kAuto && source.log_report &&
+                                            !source.log_report->odometry.usable);
+}
+
 }  // namespace dsloc

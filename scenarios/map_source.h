@@ -28,6 +28,14 @@ struct MapSource {
   std::optional<CarmenReadReport> log_report;  // CARMEN logs: what the reader did
 };
 
+// Where the motion between scans comes from: the source's odometry, or the scans themselves
+// (core/matching/scan_odometry.h); kAuto takes the scans when the reader found a log's odometry
+// too sparse (CarmenOdometryReport).
+enum class MotionSource { kAuto, kOdometry, kScans };
+
+// True when `choice` takes the motion from the scans for this source.
+bool MotionFromScans(const MapSource& source, MotionSource choice);
+
 // `.yaml`/`.yml`: a sim scenario (run headless, first laser); anything else: a CARMEN log (.gz
 // read directly, with `log_options`). Throws InputError for bad files. A log's reference poses
 // are its laser poses, moved back by the laser mount when an offset is applied.

@@ -28,6 +28,20 @@ void AddCarmenOptions(CLI::App* sub, CarmenCliOptions& o) {
   sub->add_flag("--skip-malformed", o.skip_malformed, "skip and count malformed log lines");
 }
 
+void AddMotionOption(CLI::App* sub, std::string& motion, const std::string& what) {
+  sub->add_option("--motion", motion,
+                  "motion between scans: auto (from the scans when the log's odometry is too "
+                  "sparse: fewer ODOM messages than half the scans), odometry, or scans (" +
+                      what + ")")
+      ->check(CLI::IsMember({"auto", "odometry", "scans"}));
+}
+
+MotionSource MotionSourceNamed(const std::string& name) {
+  return name == "odometry" ? MotionSource::kOdometry
+         : name == "scans"  ? MotionSource::kScans
+                            : MotionSource::kAuto;
+}
+
 CarmenReadOptions ReadOptionsFor(const CarmenCliOptions& o, const std::string& input) {
   const bool sim = input.ends_with(".yaml") || input.ends_with(".yml");
   if (sim && (o.fov_deg || o.max_range || o.laser_offset || o.clip_to_range_param)) {

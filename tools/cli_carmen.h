@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/io/carmen_log.h"
+#include "scenarios/map_source.h"
 #include "sim/trace_format.h"
 
 namespace dsloc::cli {
@@ -20,6 +21,10 @@ struct CarmenCliOptions {
 
 // --fov, --max-range, --laser-offset, --clip-to-max-range, --skip-malformed.
 void AddCarmenOptions(CLI::App* sub, CarmenCliOptions& o);
+
+// --motion auto|odometry|scans (`what`: what the scans' motion is matched against, for the help).
+void AddMotionOption(CLI::App* sub, std::string& motion, const std::string& what);
+MotionSource MotionSourceNamed(const std::string& name);
 
 // The reader's options for `input`; throws InputError when a log-only flag is given for a sim
 // scenario (it has no log to apply it to).

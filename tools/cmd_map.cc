@@ -28,6 +28,7 @@ struct BuildOptions {
   std::string trajectory;  // CSV of the built poses against the reference, if given
   double resolution = 0.05;
   bool no_registration = false, no_loop_closure = false, json = false;
+  std::string motion = "auto";
   CarmenCliOptions log;
 };
 
@@ -44,6 +45,7 @@ int RunBuild(const BuildOptions& o) {
   mo.loop_closure = !o.no_loop_closure;
   mo.matcher = o.matcher;
   mo.resolution = o.resolution;
+  mo.motion = MotionSourceNamed(o.motion);
   const int n = static_cast<int>(src.inputs.size());
   // The loop closure search follows the last scan (tens of seconds on a long log): say so.
   const bool closing = mo.registration && mo.loop_closure && !mo.reference_poses;
@@ -71,6 +73,7 @@ int RunBuild(const BuildOptions& o) {
     j["registered"] = r.registered;
     j["rejected"] = r.rejected;
     j["loop_closures"] = r.loop_closures;
+    j["motion"] = report.motion_from_scans ? "scans" : "odometry";
     j["himm"] = o.himm;
     j["occupied_cells"] = r.grid.CountOf(Cell::kOccupied);
     j["ate_mean_m"] = JsonFixed(ate.mean, 4);
@@ -171,6 +174,9 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"field", "risf"}));
   build->add_option("--resolution", b->resolution, "m per cell, in [0.01, 1] (default 0.05)")
       ->check(NumberIn(0.01, 1.0, "m per cell"));
+  AddMotionOption(build, b->motion,
+                  "each matched against the previous one, as the registration's prediction; "
+                  "--no-registration keeps the odometry");
   AddCarmenOptions(build, b->log);
   build->add_flag("--json", b->json, "machine-readable summary");
   build->callback([b, &exit_code]() { exit_code = RunBuild(*b); });

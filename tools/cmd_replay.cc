@@ -64,9 +64,7 @@ int RunReplay(const ReplayCliOptions& o) {
   ReplayOptions ro;  // bad parameters fail before the log is read
   ro.seed = o.seed.value_or(1);
   ro.features = o.features;
-  ro.motion = o.motion == "odometry" ? ReplayMotion::kOdometry
-              : o.motion == "scans"  ? ReplayMotion::kScans
-                                     : ReplayMotion::kAuto;
+  ro.motion = MotionSourceNamed(o.motion);
   if (!o.localization.empty()) {
     const ReplayLocalization l =
         LoadReplayLocalization(o.localization, ro.params, MapSourceDrive(o.log));
@@ -140,11 +138,9 @@ void AddReplayCommand(CLI::App& app, int& exit_code) {
                 "initial_pose: known starts at the log's first reference pose, feature_map: "
                 "true is --features, map_resolution is refused)");
   c->add_flag("--features", o->features, "extract a feature map from the grid (ASF, P1/P9)");
-  c->add_option("--motion", o->motion,
-                "motion between scans: auto (the scans when the log's odometry is too sparse: "
-                "fewer ODOM messages than half the scans), odometry, or scans (matched against "
-                "the previous scan, then against the map around the estimate)")
-      ->check(CLI::IsMember({"auto", "odometry", "scans"}));
+  AddMotionOption(
+      c, o->motion,
+      "each matched against the previous scan, then against the map around the estimate");
   AddCarmenOptions(c, o->log_options);
   c->add_option("--trajectory", o->trajectory,
                 "Write a CSV of every scan: marking, position source, published pose, estimate, "

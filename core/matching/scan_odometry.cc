@@ -30,28 +30,30 @@ void ValidateScanOdometryParams(const ScanOdometryParams& p) {
           "an integer in [1, 10000], got " + std::to_string(p.max_points));
 }
 
+std::optional<Pose2> MotionBetweenScans(const LaserScan& before, const LaserScan& after,
+                                        const Pose2& laser_in_base, const ScanOdometryParams& p) {
+  ValidateScanOdometryParams(p);
+  const GlobalMatchParams mp;
+  const double res = mp.grid.resolution;
+  const int cells = static_cast<int>(std::lround(2.0 * kScanGridHalf / res));
+  OccupancyGrid grid(cells, cells, res, Pose2{-kScanGridHalf, -kScanGridHalf, 0.0}, Cell::kFree);
+  for (const Vec2& q : ScanPointsInBase(before, laser_in_base, kScanGridPoints)) {
+    const CellIndex c = grid.WorldToCell(q);
+    if (grid.Contains(c)) grid.Set(c, Cell::kOccupied);
+  }
+  const GlobalScanMatcher matcher(grid, mp);
+  const std::optional<MatchCandidate> m =
+      matcher.Best(ScanPointsInBase(after, laser_in_base, p.max_points), 0.0,
+                   {Pose2{}, p.window_xy, p.window_theta});
+  if (!m) return std::nullopt;
+  return m->pose;
+}
+
 ScanOdometry::ScanOdometry(const OccupancyGrid& map, const Pose2& laser_in_base,
                            const ScanOdometryParams& p)
     : p_((ValidateScanOdometryParams(p), p)),
       laser_in_base_(laser_in_base),
       map_matcher_(map, GlobalMatchParams{}) {}
-
-std::optional<Pose2> ScanOdometry::MotionFromPreviousScan(const LaserScan& scan) const {
-  const GlobalMatchParams mp;
-  const double res = mp.grid.resolution;
-  const int cells = static_cast<int>(std::lround(2.0 * kScanGridHalf / res));
-  OccupancyGrid before(cells, cells, res, Pose2{-kScanGridHalf, -kScanGridHalf, 0.0}, Cell::kFree);
-  for (const Vec2& q : ScanPointsInBase(*previous_, laser_in_base_, kScanGridPoints)) {
-    const CellIndex c = before.WorldToCell(q);
-    if (before.Contains(c)) before.Set(c, Cell::kOccupied);
-  }
-  const GlobalScanMatcher matcher(before, mp);
-  const std::optional<MatchCandidate> m =
-      matcher.Best(ScanPointsInBase(scan, laser_in_base_, p_.max_points), 0.0,
-                   {Pose2{}, p_.window_xy, p_.window_theta});
-  if (!m) return std::nullopt;
-  return m->pose;
-}
 
 Pose2 ScanOdometry::Next(const LaserScan& scan, const std::optional<Pose2>& estimate) {
   if (previous_) {
@@ -62,7 +64,7 @@ Pose2 ScanOdometry::Next(const LaserScan& scan, const std::optional<Pose2>& esti
                             {*estimate, p_.window_xy, p_.window_theta});
       if (m) motion = Between(*estimate, m->pose);
     } else {
-      motion = MotionFromPreviousScan(scan);
+      motion = MotionBetweenScans(*previous_, scan, laser_in_base_, p_);
     }
     if (motion) odometry_ = odometry_ * *motion;
   }

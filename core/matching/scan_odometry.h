@@ -21,6 +21,13 @@ struct ScanOdometryParams {
 // Throws std::invalid_argument naming the key for non-finite or out-of-range values.
 void ValidateScanOdometryParams(const ScanOdometryParams& p);
 
+// The robot's motion from the pose of `before` to that of `after`, seen from `before`: `after`
+// matched against `before`'s end points (up to 25 m, on the score grid's cells) within the
+// window; none when nothing matches (e.g. a scan without returns).
+std::optional<Pose2> MotionBetweenScans(const LaserScan& before, const LaserScan& after,
+                                        const Pose2& laser_in_base,
+                                        const ScanOdometryParams& p = {});
+
 class ScanOdometry {
  public:
   ScanOdometry(const OccupancyGrid& map, const Pose2& laser_in_base,
@@ -30,13 +37,10 @@ class ScanOdometry {
   // moved by the motion between the two. With `estimate` (the robot's pose at the previous scan)
   // the scan is matched against the map within the window around it, and the motion takes the
   // estimate to the match; without, the scan is matched against the previous scan's end points
-  // (up to 25 m) within the window. No match: no motion.
+  // (MotionBetweenScans) within the window. No match: no motion.
   Pose2 Next(const LaserScan& scan, const std::optional<Pose2>& estimate);
 
  private:
-  // The motion from the previous scan's pose to this one's, seen from the previous scan.
-  std::optional<Pose2> MotionFromPreviousScan(const LaserScan& scan) const;
-
   ScanOdometryParams p_;
   Pose2 laser_in_base_;
   GlobalScanMatcher map_matcher_;

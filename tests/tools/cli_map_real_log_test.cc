@@ -54,6 +54,11 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   ASSERT_EQ(cmp_odo.exit_code, 0) << cmp_odo.err;
   std::cerr << c.name << " build: " << r2.out << c.name << " compare: " << cmp.out << c.name
             << " odometry: " << r3.out << c.name << " odometry compare: " << cmp_odo.out;
+  // Orebro's odometry is too sparse (18 ODOM for 237 scans): its registration predicts from the
+  // scans' motion; the other logs' from their odometry.
+  const bool scans = std::string(c.name) == "orebro";
+  EXPECT_NE(r2.out.find(scans ? "\"motion\":\"scans\"" : "\"motion\":\"odometry\""),
+            std::string::npos);
   const double ate = JsonNumber(r2.out, "ate_mean_m"), f1 = JsonNumber(cmp.out, "f1");
   EXPECT_LT(ate, c.max_ate_mean);
   EXPECT_GT(f1, c.min_f1);
@@ -71,8 +76,8 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   }
 }
 
-// The bounds come from the figures in core/MAPPING.md ("Loop closure and pose graph"): Orebro
-// registers 86 of its 237 scans; Freiburg 079, Orebro (F1) and the Infinite Corridor are pinned.
+// The bounds come from the figures in core/MAPPING.md ("Loop closure and pose graph"); Freiburg
+// 079 and the Infinite Corridor are pinned.
 INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
                          testing::Values(LogCase{"intel", 0.27, 0.25, true, true},
                                          LogCase{"aces", 0.23, 0.28, true, true},
@@ -80,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
                                          LogCase{"freiburg-079", 0.096, 0.45, false, false},
                                          LogCase{"seattle", 0.32, 0.23, true, true},
                                          LogCase{"belgioioso", 0.79, 0.21, true, true},
-                                         LogCase{"orebro", 17.1, 0.011, true, false, 0.3},
+                                         LogCase{"orebro", 10.9, 0.038, true, true},
                                          LogCase{"infinite-corridor", 24.0, 0.018, false, false}),
                          [](const auto& test_info) {
                            std::string n = test_info.param.name;
