@@ -8,18 +8,10 @@
 namespace dsloc {
 namespace {
 
-// The inputs with each scan's odometry replaced by the chained motions between the scans (no
-// match: no motion).
+// The inputs with each scan's odometry replaced by the scans' own (ScanOdometry without a map).
 std::vector<MapInput> WithMotionFromScans(std::vector<MapInput> inputs, const Pose2& laser_mount) {
-  Pose2 odometry;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    if (i > 0) {
-      const std::optional<Pose2> m =
-          MotionBetweenScans(inputs[i - 1].scan, inputs[i].scan, laser_mount);
-      if (m) odometry = odometry * *m;
-    }
-    inputs[i].odometry = odometry;
-  }
+  ScanOdometry odometry(laser_mount);
+  for (MapInput& in : inputs) in.odometry = odometry.Next(in.scan, std::nullopt);
   return inputs;
 }
 

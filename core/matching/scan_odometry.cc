@@ -51,17 +51,21 @@ std::optional<Pose2> MotionBetweenScans(const LaserScan& before, const LaserScan
 
 ScanOdometry::ScanOdometry(const OccupancyGrid& map, const Pose2& laser_in_base,
                            const ScanOdometryParams& p)
-    : p_((ValidateScanOdometryParams(p), p)),
-      laser_in_base_(laser_in_base),
-      map_matcher_(map, GlobalMatchParams{}) {}
+    : p_((ValidateScanOdometryParams(p), p)), laser_in_base_(laser_in_base) {
+  map_matcher_.emplace(map, GlobalMatchParams{});
+}
+
+ScanOdometry::ScanOdometry(const Pose2& laser_in_base, const ScanOdometryParams& p)
+    : p_((ValidateScanOdometryParams(p), p)), laser_in_base_(laser_in_base) {}
 
 Pose2 ScanOdometry::Next(const LaserScan& scan, const std::optional<Pose2>& estimate) {
   if (previous_) {
     std::optional<Pose2> motion;
     if (estimate) {
+      if (!map_matcher_) throw std::logic_error("scan odometry: an estimate but no map");
       const std::optional<MatchCandidate> m =
-          map_matcher_.Best(ScanPointsInBase(scan, laser_in_base_, p_.max_points), 0.0,
-                            {*estimate, p_.window_xy, p_.window_theta});
+          map_matcher_->Best(ScanPointsInBase(scan, laser_in_base_, p_.max_points), 0.0,
+                             {*estimate, p_.window_xy, p_.window_theta});
       if (m) motion = Between(*estimate, m->pose);
     } else {
       motion = MotionBetweenScans(*previous_, scan, laser_in_base_, p_);

@@ -32,18 +32,21 @@ class ScanOdometry {
  public:
   ScanOdometry(const OccupancyGrid& map, const Pose2& laser_in_base,
                const ScanOdometryParams& p = {});
+  // Without a map: every motion from the previous scan (Next's estimate must be empty).
+  explicit ScanOdometry(const Pose2& laser_in_base, const ScanOdometryParams& p = {});
 
   // The odometry pose at `scan` (the first scan: the origin): the pose at the previous scan
   // moved by the motion between the two. With `estimate` (the robot's pose at the previous scan)
   // the scan is matched against the map within the window around it, and the motion takes the
   // estimate to the match; without, the scan is matched against the previous scan's end points
-  // (MotionBetweenScans) within the window. No match: no motion.
+  // (MotionBetweenScans) within the window. No match: no motion. Throws std::logic_error for an
+  // estimate when there is no map.
   Pose2 Next(const LaserScan& scan, const std::optional<Pose2>& estimate);
 
  private:
   ScanOdometryParams p_;
   Pose2 laser_in_base_;
-  GlobalScanMatcher map_matcher_;
+  std::optional<GlobalScanMatcher> map_matcher_;
   std::optional<LaserScan> previous_;
   Pose2 odometry_;
 };

@@ -1,5 +1,5 @@
 // Odometry from scans: metre steps and half-radian turns recovered against the map from the last
-// estimate and against the previous scan without one; no returns, no motion; bad parameters.
+// estimate and against the previous scan (with or without a map); no returns, no motion.
 // Source: core/matching/scan_odometry.h.
 #include "core/matching/scan_odometry.h"
 
@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "core/common/random.h"
@@ -57,6 +58,20 @@ TEST(ScanOdometry, TheMotionCarriesAnOffEstimateOntoTheMatch) {
 
 TEST(ScanOdometry, FollowsMetreStepsAgainstThePreviousScanWithoutAnEstimate) {
   ExpectWalkFollowed([](const Pose2&) { return std::optional<Pose2>(); }, 0.15, 0.05);
+}
+
+// Without a map the odometry is the one from the previous scans, pose for pose; an estimate
+// (which needs the map) is refused.
+TEST(ScanOdometry, WithoutAMapFollowsThePreviousScanAndRefusesAnEstimate) {
+  const OccupancyGrid hall = SyntheticHall(0.05);
+  Rng rng = Rng::Stream(6, "test/scan_odometry");
+  ScanOdometry with_map(hall, Pose2{}), without(Pose2{});
+  for (const Pose2& truth : Walk()) {
+    const LaserScan scan = SimulateScan(hall, truth, 0.01, rng);
+    EXPECT_THAT(without.Next(scan, std::nullopt),
+                PoseNear(with_map.Next(scan, std::nullopt), 0.0, 0.0));
+  }
+  EXPECT_THROW(without.Next(SimulateScan(hall, Walk()[0], 0.01, rng), Walk()[0]), std::logic_error);
 }
 
 TEST(ScanOdometry, AScanWithoutReturnsGivesNoMotion) {
