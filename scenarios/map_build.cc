@@ -2,6 +2,9 @@
 // Source: Lee & Chung (2006) Sec. II-C and Fig. 5; core/MAPPING.md.
 #include "scenarios/map_build.h"
 
+#include <stdexcept>
+
+#include "core/mapping/end_point_agreement.h"
 #include "core/matching/scan_odometry.h"
 #include "sim/trace_format.h"
 
@@ -13,6 +16,29 @@ std::vector<MapInput> WithMotionFromScans(std::vector<MapInput> inputs, const Po
   ScanOdometry odometry(laser_mount);
   for (MapInput& in : inputs) in.odometry = odometry.Next(in.scan, std::nullopt);
   return inputs;
+}
+
+// Replaces the registered poses and map by the odometry's when its map agrees better with its
+// scans (a tie keeps the registration). An odometry whose map outgrows the grid cap loses.
+PoseChoice ChoosePoses(const MapSource& src, const MapBuilderParams& p, MapBuildResult* map) {
+  PoseChoice c;
+  c.registered = EndPointAgreement(src.inputs, map->poses, map->grid, p.laser_mount, p.map_range);
+  std::vector<Pose2> odometry = OdometryPoses(src.inputs, p.initial_pose);
+  std::optional<OccupancyGrid> grid;
+  try {
+    grid = GridFromPoses(src.inputs, odometry, p);
+  } catch (const std::invalid_argument&) {
+    c.odometry = -1.0;
+    return c;
+  }
+  c.odometry = EndPointAgreement(src.inputs, odometry, *grid, p.laser_mount, p.map_range);
+  if (c.odometry > c.registered) {
+    c.odometry_chosen = true;
+    map->poses = std::move(odometry);
+    map->grid = std::move(*grid);
+    map->features = p.extract_features ? ExtractFeatureMap(map->grid) : FeatureMap{};
+  }
+  return c;
 }
 
 }  // namespace
@@ -36,6 +62,7 @@ MapBuildReport BuildMapFromSource(const MapSource& src, const MapBuildOptions& o
     out.map = out.motion_from_scans
                   ? BuildMap(WithMotionFromScans(src.inputs, src.laser_mount), p, o.progress)
                   : BuildMap(src.inputs, p, o.progress);
+    if (p.registration && o.odometry_fallback) out.choice = ChoosePoses(src, p, &out.map);
   }
   out.ate = CompareTrajectories(out.map.poses, src.reference);
   if (src.truth) {

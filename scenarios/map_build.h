@@ -25,7 +25,17 @@ struct MapBuildOptions {
   // The registration's prediction: the source's odometry, or each scan's motion matched against
   // the scan before it (core/matching/scan_odometry.h). Without registration: the odometry.
   MotionSource motion = MotionSource::kAuto;
+  // After registration, the source's odometry poses replace the registered ones when their map
+  // holds more of its scans' end points on occupied cells (core/mapping/end_point_agreement.h).
+  bool odometry_fallback = true;
   MapProgress progress;  // of the registration
+};
+
+// The two candidate trajectories of a registered build, by their maps' end-point agreement.
+struct PoseChoice {
+  double registered = 0.0;  // share of the end points on occupied cells, registered poses
+  double odometry = 0.0;    // the same for the source's odometry poses (-1: no map, grid cap)
+  bool odometry_chosen = false;
 };
 
 struct MapBuildReport {
@@ -34,6 +44,7 @@ struct MapBuildReport {
   std::optional<MapAgreement> truth;  // simulated runs: occupied cells vs the true map
   std::size_t phantom_cells = 0;      // occupied cells farther than 2 truth cells from any obstacle
   bool motion_from_scans = false;     // the registration predicted from the scans' motion
+  std::optional<PoseChoice> choice;   // registered builds with the odometry fallback
 };
 
 // The map frame is the reference frame at the first scan, so that maps and trajectories compare

@@ -27,7 +27,8 @@ struct BuildOptions {
   std::string input, output, himm = "modified", poses = "registered", matcher = "field";
   std::string trajectory;  // CSV of the built poses against the reference, if given
   double resolution = 0.05;
-  bool no_registration = false, no_loop_closure = false, json = false;
+  bool no_registration = false, no_loop_closure = false, no_odometry_fallback = false;
+  bool json = false;
   std::string motion = "auto";
   CarmenCliOptions log;
 };
@@ -46,6 +47,7 @@ int RunBuild(const BuildOptions& o) {
   mo.matcher = o.matcher;
   mo.resolution = o.resolution;
   mo.motion = MotionSourceNamed(o.motion);
+  mo.odometry_fallback = !o.no_odometry_fallback;
   const int n = static_cast<int>(src.inputs.size());
   // The loop closure search follows the last scan (tens of seconds on a long log): say so.
   const bool closing = mo.registration && mo.loop_closure && !mo.reference_poses;
@@ -74,6 +76,11 @@ int RunBuild(const BuildOptions& o) {
     j["rejected"] = r.rejected;
     j["loop_closures"] = r.loop_closures;
     j["motion"] = report.motion_from_scans ? "scans" : "odometry";
+    if (report.choice) {
+      j["poses"] = report.choice->odometry_chosen ? "odometry" : "registered";
+      j["end_point_agreement"] = {{"registered", JsonFixed(report.choice->registered, 4)},
+                                  {"odometry", JsonFixed(report.choice->odometry, 4)}};
+    }
     j["himm"] = o.himm;
     j["occupied_cells"] = r.grid.CountOf(Cell::kOccupied);
     j["ate_mean_m"] = JsonFixed(ate.mean, 4);
@@ -92,8 +99,17 @@ int RunBuild(const BuildOptions& o) {
   } else {
     std::cout << "scans       " << src.inputs.size() << " (" << r.registered << " registered, "
               << r.rejected << " kept the odometry prediction, " << r.loop_closures
-              << " loop closures)\n"
-              << "map         " << o.output << " (" << r.grid.width() << " x " << r.grid.height()
+              << " loop closures)\n";
+    if (report.choice) {
+      const PoseChoice& ch = *report.choice;
+      std::cout << "poses       " << (ch.odometry_chosen ? "odometry" : "registered")
+                << " (end points on occupied cells: registered " << Fixed(100 * ch.registered, 1)
+                << " %, odometry "
+                << (ch.odometry < 0 ? std::string("no map, grid cap")
+                                    : Fixed(100 * ch.odometry, 1) + " %")
+                << ")\n";
+    }
+    std::cout << "map         " << o.output << " (" << r.grid.width() << " x " << r.grid.height()
               << " cells, " << r.grid.CountOf(Cell::kOccupied) << " occupied, " << o.himm
               << " HIMM)\n"
               << "trajectory  vs reference poses: mean " << Fixed(ate.mean, 3) << " m, RMSE "
@@ -166,6 +182,9 @@ void AddMapCommand(CLI::App& app, int& exit_code) {
   build->add_flag("--no-registration", b->no_registration, "odometry poses only");
   build->add_flag("--no-loop-closure", b->no_loop_closure,
                   "the registration's poses without the loop closures' pose graph");
+  build->add_flag("--no-odometry-fallback", b->no_odometry_fallback,
+                  "keep the registered poses even when the odometry's map holds more of its "
+                  "scans' end points on occupied cells");
   build->add_option("--trajectory", b->trajectory,
                     "CSV of the built poses vs the reference poses (time_s,x,y,theta,ref_...)");
   build

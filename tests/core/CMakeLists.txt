@@ -43,6 +43,7 @@ dsloc_add_test(dsloc_localizer_tests
 dsloc_add_test(dsloc_map_building_tests SANITIZE
   SOURCES
     mapping/certainty_tiles_test.cc
+    mapping/end_point_agreement_test.cc
     mapping/himm_test.cc
     mapping/loop_closure_test.cc
     mapping/map_builder_test.cc

@@ -27,6 +27,9 @@ struct LogCase {
   bool beats_odometry_ate;
   bool beats_odometry_f1;
   double min_registered = 0.9;  // share of the scans whose registration was accepted
+  // The poses the build keeps: "registered", or "odometry" where the odometry's map holds more
+  // of its end points on occupied cells (the odometry fallback, core/MAPPING.md).
+  const char* poses = "registered";
 };
 
 // Printed in CTest names (the default would print the bytes, a pointer among them).
@@ -59,6 +62,8 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   const bool scans = std::string(c.name) == "orebro";
   EXPECT_NE(r2.out.find(scans ? "\"motion\":\"scans\"" : "\"motion\":\"odometry\""),
             std::string::npos);
+  EXPECT_NE(r2.out.find("\"poses\":\"" + std::string(c.poses) + "\""), std::string::npos)
+      << "expected the " << c.poses << " poses";
   const double ate = JsonNumber(r2.out, "ate_mean_m"), f1 = JsonNumber(cmp.out, "f1");
   EXPECT_LT(ate, c.max_ate_mean);
   EXPECT_GT(f1, c.min_f1);
@@ -76,8 +81,9 @@ TEST_P(RealLog, RegisteredMapAgainstReferenceMap) {
   }
 }
 
-// The bounds come from the figures in core/MAPPING.md ("Loop closure and pose graph"); Freiburg
-// 079 and the Infinite Corridor are pinned.
+// The bounds come from the figures in core/MAPPING.md ("Loop closure and pose graph", "Choosing
+// the poses"); Freiburg 079 is pinned. The Infinite Corridor's registration is worse than its
+// odometry (16.0 m ATE), and the build keeps the odometry there: equal to it, as the bar allows.
 INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
                          testing::Values(LogCase{"intel", 0.27, 0.25, true, true},
                                          LogCase{"aces", 0.23, 0.28, true, true},
@@ -86,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(Carmen, RealLog,
                                          LogCase{"seattle", 0.32, 0.23, true, true},
                                          LogCase{"belgioioso", 0.79, 0.21, true, true},
                                          LogCase{"orebro", 10.9, 0.038, true, true},
-                                         LogCase{"infinite-corridor", 24.0, 0.018, false, false}),
+                                         LogCase{"infinite-corridor", 1.29, 0.066, true, true, 0.9,
+                                                 "odometry"}),
                          [](const auto& test_info) {
                            std::string n = test_info.param.name;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;

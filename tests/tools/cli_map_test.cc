@@ -36,22 +36,47 @@ TEST(CliMap, MalformedLogExitsTwoWithLineAndKeepsTheOldMap) {
   EXPECT_EQ(RunCli("map compare /nonexistent.yaml " + out).exit_code, 2);
 }
 
-TEST(CliMap, SkipMalformedBuildsAndCounts) {
-  const std::string log = Tmp("skip_map.log.gz");
-  std::string text = "ODOM 0 0 0 0 0 0 0.0 h 0.0\nODOM 1 0 0 0 0 0 10.0 h 10.0\nFLASER 3 1.0 x\n";
+// A gzipped log in the temporary folder: `head`, then five 5-beam scans 0.1 m apart.
+std::string FiveScanLog(const std::string& name, std::string head) {
+  const std::string log = Tmp(name);
   for (int i = 0; i < 5; ++i) {
-    text += "FLASER 5 2 2 2 2 2 " + std::to_string(0.1 * i) + " 0 0 0 0 0 " + std::to_string(i) +
+    head += "FLASER 5 2 2 2 2 2 " + std::to_string(0.1 * i) + " 0 0 0 0 0 " + std::to_string(i) +
             " h 0\n";
   }
   gzFile f = gzopen(log.c_str(), "wb");
-  gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+  gzwrite(f, head.data(), static_cast<unsigned>(head.size()));
   gzclose(f);
+  return log;
+}
+
+TEST(CliMap, SkipMalformedBuildsAndCounts) {
+  const std::string log =
+      FiveScanLog("skip_map.log.gz",
+                  "ODOM 0 0 0 0 0 0 0.0 h 0.0\nODOM 1 0 0 0 0 0 10.0 h 10.0\nFLASER 3 1.0 x\n");
   const auto r =
       RunCli("map build " + log + " -o " + Tmp("skip_map.yaml") + " --skip-malformed --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(JsonNumber(r.out, "scans"), 5);
   EXPECT_EQ(JsonNumber(r.out, "skipped_lines"), 1);
   EXPECT_TRUE(fs::exists(Tmp("skip_map.pgm")));
+}
+
+TEST(CliMap, OdometryFallbackIsReportedAndCanBeTurnedOff) {
+  const std::string log = FiveScanLog("fallback_map.log.gz", "");
+  auto r = RunCli("map build " + log + " -o " + Tmp("fallback_map.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Every end point of both maps is on an occupied cell: a tie keeps the registration.
+  EXPECT_NE(r.out.find("\"poses\":\"registered\",\"end_point_agreement\":{\"registered\":1.0,"
+                       "\"odometry\":1.0}"),
+            std::string::npos)
+      << r.out;
+  r = RunCli("map build " + log + " -o " + Tmp("fallback_map.yaml") +
+             " --json --no-odometry-fallback");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("\"poses\":"), std::string::npos) << r.out;
+  r = RunCli("map build " + log + " -o " + Tmp("fallback_map.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("end points on occupied cells: registered "), std::string::npos) << r.out;
 }
 
 struct Built {
