@@ -19,6 +19,7 @@ void ValidateAmbiguityParams(const AmbiguityParams& p) {
   RequireNumberIn(p.agree_xy, 0.0, 100.0, "ambiguity agree_xy");
   RequireNumberIn(p.agree_theta, 0.0, 3.1416, "ambiguity agree_theta");
   RequireIntegerIn(p.confirmations, 1, 1000, "ambiguity confirmations");
+  RequireNumberIn(p.max_long_percent, 0.0, 100.0, "ambiguity max_long_percent");
   ValidateGlobalMatchParams(p.match);
 }
 

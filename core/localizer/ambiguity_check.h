@@ -29,6 +29,11 @@ struct AmbiguityParams {
   double agree_theta = 0.1;  // rad
   // Checks in a row (one per filter update) that must find the estimate unique.
   int confirmations = 3;
+  // Beyond the uniqueness: a convergence is not confirmed while more than this share of the
+  // beams read longer than the map allows at the estimate (people only shorten ranges). Meant
+  // for exact maps; a real log's map, built from corrected poses, has such beams at the true
+  // pose. 100 = off.
+  double max_long_percent = 100.0;
   GlobalMatchParams match;
 };
 

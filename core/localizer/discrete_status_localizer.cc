@@ -188,12 +188,11 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       filter_.SetSamples(Spread(static_cast<int>(filter_.samples().size()), obs));
       spread_pending_ = false;
     } else {
-      // eq. (1) and the resampling after it; Augmented MCL's random samples come from Spread.
+      // eq. (1) and the resampling after it; Augmented MCL's random samples (RandomSamples).
       // While the estimate is not reliable (P8) the roughening grows by `unreliable_roughening`,
       // so a cloud that collapsed next to the true pose can still creep onto it.
       const double roughening = Marked(places_.unreliable) ? params_.unreliable_roughening : 1.0;
-      filter_.Update(
-          obs, sim, resample_rng_, [this, &obs](int n) { return Spread(n, obs); }, roughening);
+      filter_.Update(obs, sim, resample_rng_, RandomSamples(obs), roughening);
     }
     updated_at_odometry_ = odometry;
     scans_since_update_ = 0;
@@ -235,8 +234,9 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
       ResetConfirmation();
     }
     if (a.enabled && params_.status_switching && !confirmed_ && !step.status.global &&
-        (blind || !UniqueEstimate(scan, step.best, updated, step))) {
-      step.status.global = true;  // another place explains the scan as well: not yet local
+        (blind || ReadThrough(best_informative, best_ref) ||
+         !UniqueEstimate(scan, step.best, updated, step))) {
+      step.status.global = true;  // read through, or another place fits as well: not yet local
     }
     FireSituation(net_event::kGlobal, net_event::kLocal, step.status.global);
     FireSituation(net_event::kReliable, net_event::kNotReliable, step.status.reliable);

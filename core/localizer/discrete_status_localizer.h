@@ -68,6 +68,12 @@ class DiscreteStatusLocalizer {
   bool DueForUpdate(const Pose2& odometry) const;
   bool UniqueEstimate(const LaserScan& scan, const Pose2& estimate, bool updated,
                       LocalizerStep& step);
+  // Augmented MCL's source of random samples for this update: Spread, or none while the net
+  // tracks (P5 and P7). `obs` must outlive the update.
+  FreshSamples RandomSamples(const Observation& obs);
+  // More than ambiguity.max_long_percent of the informative beams read longer than the map
+  // allows at the estimate (reference ranges `ref`): not a convergence to confirm.
+  bool ReadThrough(const LaserScan& informative, const std::vector<double>& ref) const;
   const GlobalScanMatcher& Matcher();  // built at its first use
   // The dead-reckoning pose matched again (`moved`: the odometry increment since the last
   // scan, `at_from`: the map's ranges at that pose); the corruption ratio at the new pose when

@@ -1,5 +1,5 @@
-// The localizer's checks beyond the paper: the ambiguity check of a new convergence and the
-// re-registration of a published estimate. Source: core/LOCALIZER.md; Hess et al. (2016).
+// The localizer's checks beyond the paper: ambiguity, re-registration, read-through, samples.
+// Source: core/LOCALIZER.md; Hess et al. (2016); Thrun et al., PR Table 8.3 (Augmented MCL).
 #include <memory>
 #include <optional>
 #include <vector>
@@ -19,6 +19,25 @@ void DiscreteStatusLocalizer::ResetConfirmation() {
 bool DiscreteStatusLocalizer::Confirmable() const {
   const AmbiguityParams& a = params_.ambiguity;
   return unique_streak_ >= a.confirmations && evidence_ >= a.evidence;
+}
+
+// Beyond the paper: a reliable local estimate (P5 and P7) takes no random samples. A sensor that
+// loses returns lowers the average similarity as a lost robot does, and Augmented MCL's samples,
+// drawn where the scan fits, then sit at look-alike places and lift v(s) of eq. (7) past the
+// global threshold while the estimate is right. When the estimate fails, reliability drops (P8)
+// and the samples come again; the lost detector spreads them all.
+FreshSamples DiscreteStatusLocalizer::RandomSamples(const Observation& obs) {
+  if (Marked(places_.local) && !Marked(places_.unreliable)) return {};
+  return [this, &obs](int n) { return Spread(n, obs); };
+}
+
+// Beyond the paper: people only shorten ranges, so on an exact map an estimate that many beams
+// read through is wrong however unique it looks.
+bool DiscreteStatusLocalizer::ReadThrough(const LaserScan& informative,
+                                          const std::vector<double>& ref) const {
+  const double bar = params_.ambiguity.max_long_percent;
+  return bar < 100.0 &&
+         LongerPercent(informative, ref, params_.thresholds.range_error_fraction) > bar;
 }
 
 const GlobalScanMatcher& DiscreteStatusLocalizer::Matcher() {

@@ -22,6 +22,8 @@ localization:
   lost_after_updates: 25
   augmented_alpha_slow: 0.01
   augmented_alpha_fast: 0.2
+  # An exact map: a convergence more than 20 % of the beams read through is not confirmed.
+  ambiguity_max_long_percent: 20
   spread_candidates: 20
 behaviour:
   goals: [[4.2, 27.9], [5.0, 8.0]]

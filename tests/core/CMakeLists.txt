@@ -37,6 +37,7 @@ dsloc_add_test(dsloc_localizer_tests
     localizer/localizer_keys_test.cc
     localizer/localizer_places_test.cc
     localizer/lost_detector_test.cc
+    localizer/random_samples_test.cc
     localizer/re_registration_test.cc
   LIBS dsloc_core dsloc_core_io)
 

@@ -47,7 +47,7 @@ endforeach()
 # The seed rates of the paper suite, each scenario on seeds 1-100 with its bar (`dsloc run
 # --seeds`: every expectation, the published pose error included, must hold on at least `bar`
 # seeds). Minutes each, so labelled `long`: the test presets leave them out; `ctest --preset long`.
-foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygonal_office:98
+foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:98 fig8_crowd:98 polygonal_office:98
                        psr2_delivery:98)
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 name)
@@ -59,7 +59,7 @@ foreach(entry IN ITEMS fig6_global_to_local:98 kidnapped:95 fig8_crowd:98 polygo
 endforeach()
 
 # Fault injection (scenarios/faults/): each scenario on its default seed, and on seeds 1-100 with
-# the bar of 95 (labelled `long`).
+# the bar of 98 (labelled `long`).
 file(GLOB dsloc_fault_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/faults/*.yaml)
 foreach(scenario IN LISTS dsloc_fault_scenarios)
   get_filename_component(name ${scenario} NAME_WE)
@@ -67,9 +67,25 @@ foreach(scenario IN LISTS dsloc_fault_scenarios)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.faults.${name} PROPERTIES LABELS scenario TIMEOUT 600)
   add_test(NAME scenario.fault_seeds.${name}
-           COMMAND dsloc run ${scenario} --seeds 1-100 --jobs 2 --min-pass 95
+           COMMAND dsloc run ${scenario} --seeds 1-100 --jobs 2 --min-pass 98
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.fault_seeds.${name} PROPERTIES LABELS long TIMEOUT 3600)
+endforeach()
+
+# Seeds that failed before two of the localizer's rules (core/LOCALIZER.md): with Augmented MCL's
+# random samples drawn while tracking, beam dropout's seed 22 left P16 for a global search on a
+# correct estimate; without the read-through rule, kidnapped's seed 102 published its recovery
+# 0.51 m off while a third of the beams read through walls.
+foreach(entry IN ITEMS faults/beam_dropout:22 paper/kidnapped:102)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 file)
+  list(GET entry 1 seed)
+  string(REPLACE "/" "." name ${file})
+  add_test(NAME scenario.regression.${name}.seed${seed}
+           COMMAND dsloc run scenarios/${file}.yaml --seed ${seed}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.regression.${name}.seed${seed} PROPERTIES LABELS scenario
+                       TIMEOUT 600)
 endforeach()
 
 # The sweep library (scenarios/sweep/).

@@ -71,15 +71,15 @@ TEST_P(ClosedLoopGolden, TraceHashIsPinned) {
 
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
-    Golden{"paper/fig6_global_to_local.yaml", 1, "d81782452829a93d"},
-    Golden{"paper/fig6_global_to_local.yaml", 2, "fb6030cd909e1e80"},
-    Golden{"paper/fig6_global_to_local.yaml", 3, "a054f6978175638e"},
+    Golden{"paper/fig6_global_to_local.yaml", 1, "54240555da52a3e3"},
+    Golden{"paper/fig6_global_to_local.yaml", 2, "c96ea468663d83b2"},
+    Golden{"paper/fig6_global_to_local.yaml", 3, "bab3292b52e1142b"},
     Golden{"paper/fig8_crowd.yaml", 1, "8d4fe9d78ba1dabd"},
     Golden{"paper/fig8_crowd.yaml", 2, "dd2fd8a781aab608"},
     Golden{"paper/fig8_crowd.yaml", 3, "216ed053fc2d766c"},
-    Golden{"paper/kidnapped.yaml", 1, "05501c3ad3bee408"},
-    Golden{"paper/kidnapped.yaml", 2, "ce73c8933294ee18"},
-    Golden{"paper/kidnapped.yaml", 3, "af88a80b668c9a2d"},
+    Golden{"paper/kidnapped.yaml", 1, "6bf5f51c625a7113"},
+    Golden{"paper/kidnapped.yaml", 2, "eac72918fb3b6355"},
+    Golden{"paper/kidnapped.yaml", 3, "75575b145eda0b78"},
     Golden{"paper/polygonal_office.yaml", 1, "4ce1cf24f6743f4d"},
     Golden{"paper/polygonal_office.yaml", 2, "14ca1a92260aad0e"},
     Golden{"paper/polygonal_office.yaml", 3, "94eed2f6a4120f45"},
