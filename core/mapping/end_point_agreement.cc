@@ -2,9 +2,10 @@
 // Source: core/MAPPING.md ("Choosing the poses").
 #include "core/mapping/end_point_agreement.h"
 
-#include <cmath>
 #include <cstddef>
 #include <stdexcept>
+
+#include "core/mapping/internal/beam_end.h"
 
 namespace dsloc {
 
@@ -19,9 +20,7 @@ double EndPointAgreement(const std::vector<MapInput>& inputs, const std::vector<
     const Pose2 sensor = poses[i] * laser_mount;
     for (std::size_t j = 0; j < s.ranges.size(); ++j) {
       if (!s.IsValid(j) || s.ranges[j] > map_range) continue;
-      const double a = sensor.theta + s.BeamAngle(j);
-      const Vec2 end =
-          sensor.Translation() + Vec2{s.ranges[j] * std::cos(a), s.ranges[j] * std::sin(a)};
+      const Vec2 end = internal::BeamEnd(sensor, s.BeamAngle(j), s.ranges[j]);
       ++points;
       if (grid.AtOrUnknown(grid.WorldToCell(end)) == Cell::kOccupied) ++occupied;
     }

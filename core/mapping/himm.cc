@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mapping/internal/beam_end.h"
+
 namespace dsloc {
 
 HimmParams OriginalHimm() { return HimmParams{}; }
@@ -87,9 +89,7 @@ void Himm::Integrate(const Pose2& sensor_pose, const LaserScan& scan) {
       if (r != kNoReturn || params_.no_return_clear_range <= 0.0) continue;
       r = std::min(params_.no_return_clear_range, scan.range_max);
     }
-    const double a = sensor_pose.theta + scan.BeamAngle(i);
-    const Vec2 end =
-        frame_.WorldToLocal(sensor_pose.Translation() + Vec2{r * std::cos(a), r * std::sin(a)});
+    const Vec2 end = frame_.WorldToLocal(internal::BeamEnd(sensor_pose, scan.BeamAngle(i), r));
     const std::vector<CellIndex> cells =
         TraverseCells(oc, {end.x / resolution_, end.y / resolution_});
     const std::size_t misses = valid ? cells.size() - 1 : cells.size();

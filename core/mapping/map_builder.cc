@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/mapping/internal/beam_end.h"
 #include "core/pose_graph/pose_graph_2d.h"
 
 namespace dsloc {
@@ -44,8 +45,7 @@ OccupancyGrid GridFromPoses(const std::vector<MapInput>& inputs, const std::vect
     grow(sensor.Translation());
     for (std::size_t j = 0; j < s.ranges.size(); ++j) {
       if (!s.IsValid(j)) continue;
-      const double a = sensor.theta + s.BeamAngle(j);
-      grow(sensor.Translation() + Vec2{s.ranges[j] * std::cos(a), s.ranges[j] * std::sin(a)});
+      grow(internal::BeamEnd(sensor, s.BeamAngle(j), s.ranges[j]));
     }
     scans.push_back(std::move(s));
   }

@@ -1,11 +1,12 @@
 # dsloc_test_support: helpers every test program may use (header-only): pose matchers, input
-# files, running the dsloc program, sweep fixtures, and the synthetic worlds of dsloc_synthetic.
+# files, localizer steps, running the dsloc program, sweep fixtures, and the synthetic worlds of dsloc_synthetic.
 add_library(dsloc_test_support INTERFACE)
 target_sources(dsloc_test_support INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}
   FILES
     cli_run.h
     input_files.h
+    localizer_steps.h
     pose_matchers.h
     range_error.h
     sweep_fixture.h

@@ -13,6 +13,7 @@
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
 #include "core/raycast/ray_caster.h"
+#include "tests/support/localizer_steps.h"
 #include "tests/support/pose_matchers.h"
 #include "tests/support/test_rooms.h"
 
@@ -22,9 +23,7 @@ namespace {
 using testing_rooms::AsymmetricRoom;
 using testing_rooms::ScanFrom;
 
-bool Marked(const LocalizerStep& s, const std::string& place) {
-  return std::find(s.marking.begin(), s.marking.end(), place) != s.marking.end();
-}
+using testing_steps::Marked;
 
 class BlindScan : public ::testing::Test {
  protected:

@@ -20,6 +20,7 @@
 #include "core/localizer/localizer_params.h"
 #include "core/map/occupancy_grid.h"
 #include "core/raycast/ray_caster.h"
+#include "tests/support/localizer_steps.h"
 #include "tests/support/pose_matchers.h"
 #include "tests/support/test_rooms.h"
 
@@ -56,9 +57,7 @@ DiscreteStatusLocalizer MakeLocalizer(const OccupancyGrid& map, const LocalizerP
                                  params, seed, initial_pose);
 }
 
-bool Marked(const LocalizerStep& step, const std::string& place) {
-  return std::find(step.marking.begin(), step.marking.end(), place) != step.marking.end();
-}
+using testing_steps::Marked;
 
 // The odometry frame differs from the map frame: odometry = kOdomInMap^-1 * truth.
 const Pose2 kOdomInMap{-2.0, 5.0, 1.2};

@@ -9,6 +9,7 @@
 #include "core/filter/sample_variance.h"
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "tests/support/localizer_steps.h"
 #include "tests/support/test_rooms.h"
 
 namespace dsloc {
@@ -17,9 +18,7 @@ namespace {
 using testing_rooms::AsymmetricRoom;
 using testing_rooms::ScanFrom;
 
-bool Marked(const LocalizerStep& s, const std::string& place) {
-  return std::find(s.marking.begin(), s.marking.end(), place) != s.marking.end();
-}
+using testing_steps::Marked;
 
 LocalizerParams AugmentedParams() {
   LocalizerParams p;

@@ -14,6 +14,7 @@
 
 #include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "tests/support/localizer_steps.h"
 #include "tests/support/pose_matchers.h"
 #include "tests/support/test_rooms.h"
 
@@ -27,9 +28,7 @@ using testing_rooms::ScanFrom;
 // A published pose this far off is wrong (the bench's published_error bound).
 constexpr double kWrong = 0.5;  // m
 
-bool Marked(const LocalizerStep& s, const std::string& place) {
-  return std::find(s.marking.begin(), s.marking.end(), place) != s.marking.end();
-}
+using testing_steps::Marked;
 
 TEST(ReRegistration, RejectsOutOfRangeAndNonFiniteValuesNamingTheKey) {
   const auto message = [](ReRegistrationParams p) {

@@ -4,41 +4,24 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <stdexcept>
 
-#include "core/raycast/ray_caster.h"
+#include "tests/support/test_rooms.h"
 
 namespace dsloc {
 namespace {
 
-// A 10 m x 6 m room with a pillar, 0.05 m cells.
+// A 10 m x 6 m room with a 0.5 m pillar, 0.05 m cells.
 OccupancyGrid Room() {
-  OccupancyGrid g(200, 120, 0.05, {}, Cell::kFree);
-  for (int x = 0; x < 200; ++x) {
-    for (int y = 0; y < 120; ++y) {
-      const bool wall = x < 2 || y < 2 || x >= 198 || y >= 118;
-      const bool pillar = x >= 90 && x < 100 && y >= 50 && y < 60;
-      if (wall || pillar) g.Set({x, y}, Cell::kOccupied);
-    }
-  }
+  OccupancyGrid g = testing_rooms::Room(10.0, 6.0);
+  testing_rooms::FillBox(g, 4.5, 2.5, 5.0, 3.0);
   return g;
 }
 
-// Scans along a line through the room taken at the true poses.
+// Scans of `room` taken at the true poses (181 beams, 8 m).
 std::vector<MapInput> ScansAlong(const OccupancyGrid& room, const std::vector<Pose2>& truth) {
-  const auto caster = MakeRayCaster("exact", room);
   std::vector<MapInput> inputs;
-  for (const Pose2& t : truth) {
-    LaserScan s;
-    s.angle_min = -M_PI / 2;
-    s.angle_increment = M_PI / 180;
-    s.range_min = 0.01;
-    s.range_max = 20.0;
-    s.ranges.assign(181, kNoReturn);
-    s.ranges = caster->Scan(t, FanOf(s));
-    inputs.push_back({t, s});
-  }
+  for (const Pose2& t : truth) inputs.push_back({t, testing_rooms::ScanFrom(room, t)});
   return inputs;
 }
 
