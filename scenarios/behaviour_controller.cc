@@ -6,8 +6,27 @@
 #include <cmath>
 
 #include "core/planning/free_space.h"
+#include "core/planning/side_step.h"
 
 namespace dsloc {
+namespace {
+
+// Making way (holonomic robots): after this long stopped before people, step aside for this
+// long, at most this fast.
+constexpr double kYieldAfter = 1.5;  // s
+constexpr double kYieldFor = 3.0;    // s
+constexpr double kYieldSpeed = 0.3;  // m/s
+constexpr double kYieldProbe = 0.1;  // m: stop when this far on leaves the planner's free space
+
+// Metres free in `direction` (rad in base_link), a corridor of the robot's width.
+double FreeToward(const LaserScan& scan, const Pose2& laser, double direction, double radius) {
+  return FreeDistanceAhead(scan, Pose2{0.0, 0.0, -direction} * laser, radius, 0.0);
+}
+
+// Speed factor for `free` metres ahead: full beyond 0.65 m, stop at 0.05 m.
+double SlowDown(double free) { return std::clamp((free - 0.05) / 0.6, 0.0, 1.0); }
+
+}  // namespace
 
 BehaviourController::BehaviourController(const OccupancyGrid& map, const RobotDescription& robot,
                                          const BehaviourSpec& spec, std::uint64_t seed)
@@ -30,10 +49,24 @@ std::optional<Vec2> BehaviourController::goal() const {
   return spec_.goals[goal_index_];
 }
 
+Twist BehaviourController::StepAside(const LaserScan& scan, const Pose2& laser,
+                                     const Pose2& pose) const {
+  // Not out of the planner's free space: a robot turning back to its path beside a wall would
+  // scrape it, and the scrape would turn the robot unseen by its odometry.
+  const double world = pose.theta + yield_direction_;
+  const Vec2 ahead = pose.Translation() + kYieldProbe * Vec2{std::cos(world), std::sin(world)};
+  if (!planner_.Traversable(ahead)) return {};
+  const double scale = SlowDown(FreeToward(scan, laser, yield_direction_, robot_radius_));
+  const double v = std::min(kYieldSpeed, follower_.max_speed) * scale;
+  return {v * std::cos(yield_direction_), v * std::sin(yield_direction_), 0.0};
+}
+
 Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& scan,
                                    const Pose2& laser, double now) {
   if (step.behaviour == Behaviour::kRandomMotion || !step.position) {
     path_.clear();
+    blocked_since_.reset();
+    yield_until_ = -1e9;
     return explorer_.Command(scan, laser, now);
   }
   const std::optional<Vec2> g = goal();
@@ -48,6 +81,8 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
   const FollowCommand c = FollowPath(path_, pose, follower_);
   if (c.arrived) {
     path_.clear();
+    blocked_since_.reset();
+    yield_until_ = -1e9;
     ++goal_index_;
     ++goals_reached_;
     if (goal_index_ >= spec_.goals.size()) {
@@ -56,15 +91,30 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
     }
     return {};
   }
+  if (now < yield_until_) return StepAside(scan, laser, pose);
   // People in the way: slow down and stop before touching them, looking along the direction of
   // travel (sideways for a holonomic robot that strafes).
   Twist t = c.twist;
   const double direction = std::atan2(t.vy, t.vx);
-  const Pose2 laser_along_travel = Pose2{0.0, 0.0, -direction} * laser;
   // The corridor is exactly the robot's width (no margin), so a door the planner fits the robot
   // through does not read as blocked; the planner keeps the clearance from walls.
-  const double free = FreeDistanceAhead(scan, laser_along_travel, robot_radius_, 0.0);
-  const double scale = std::clamp((free - 0.05) / 0.6, 0.0, 1.0);
+  const double scale = SlowDown(FreeToward(scan, laser, direction, robot_radius_));
+  if (scale > 0.0) {
+    blocked_since_.reset();
+  } else if (!blocked_since_) {
+    blocked_since_ = now;
+  }
+  // Stopped before people for a while: a holonomic robot steps aside to let them pass (waiting
+  // alone deadlocks a corridor: they press towards the robot, it waits for them).
+  if (follower_.holonomic && blocked_since_ && now - *blocked_since_ >= kYieldAfter) {
+    if (const std::optional<SideStep> side =
+            ChooseSideStep(scan, laser, direction, robot_radius_, 0.1)) {
+      yield_direction_ = side->direction;
+      yield_until_ = now + kYieldFor;
+      blocked_since_.reset();
+      return StepAside(scan, laser, pose);
+    }
+  }
   t.vx *= scale;
   t.vy *= scale;
   return t;

@@ -29,6 +29,9 @@ class BehaviourController {
   int goals_reached() const { return goals_reached_; }
 
  private:
+  // The command while making way: sideways in yield_direction_, slowing before what the scan sees.
+  Twist StepAside(const LaserScan& scan, const Pose2& laser, const Pose2& pose) const;
+
   GridPlanner planner_;
   RandomExplorer explorer_;
   FollowerParams follower_;
@@ -39,6 +42,9 @@ class BehaviourController {
   int goals_reached_ = 0;
   std::vector<Vec2> path_;
   double planned_at_ = -1e9;
+  std::optional<double> blocked_since_;  // stopped before something the scan sees since then
+  double yield_until_ = -1e9;            // stepping aside until then
+  double yield_direction_ = 0.0;         // rad in base_link
 };
 
 }  // namespace dsloc

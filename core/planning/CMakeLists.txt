@@ -6,5 +6,6 @@ dsloc_library(dsloc_planning
     grid_planner.cc
     path_follower.cc
     random_explorer.cc
+    side_step.cc
   PUBLIC dsloc_map
   PRIVATE opencv_imgproc)

@@ -1,5 +1,6 @@
 dsloc_add_test(dsloc_scenarios_tests SANITIZE
   SOURCES
+    behaviour_controller_test.cc
     checked_run_test.cc
     determinism_check_test.cc
     expectations_test.cc
@@ -75,8 +76,12 @@ endforeach()
 # Seeds that failed before two of the localizer's rules (core/LOCALIZER.md): with Augmented MCL's
 # random samples drawn while tracking, beam dropout's seed 22 left P16 for a global search on a
 # correct estimate; without the read-through rule, kidnapped's seed 102 published its recovery
-# 0.51 m off while a third of the beams read through walls.
-foreach(entry IN ITEMS faults/beam_dropout:22 paper/kidnapped:102)
+# 0.51 m off while a third of the beams read through walls. And two of making way
+# (scenarios/README.md): without the step aside, psr2_delivery's seed 87 stood before the people
+# in the corridor from 22 s to the end; stepping out of the planner's free space, its seed 88
+# scraped a wall, turned unseen by the odometry and was lost.
+foreach(entry IN ITEMS faults/beam_dropout:22 paper/kidnapped:102 paper/psr2_delivery:87
+                       paper/psr2_delivery:88)
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 file)
   list(GET entry 1 seed)

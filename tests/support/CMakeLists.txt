@@ -11,7 +11,8 @@ target_sources(dsloc_test_support INTERFACE
     range_error.h
     sweep_fixture.h
     synthetic_hall.h
-    synthetic_scan.h)
+    synthetic_scan.h
+    test_rooms.h)
 target_include_directories(dsloc_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsloc_test_support INTERFACE dsloc_synthetic dsloc_core_io GTest::gtest
                       GTest::gmock)

@@ -83,9 +83,9 @@ INSTANTIATE_TEST_SUITE_P(Paper, ClosedLoopGolden, ::testing::Values(
     Golden{"paper/polygonal_office.yaml", 1, "4ce1cf24f6743f4d"},
     Golden{"paper/polygonal_office.yaml", 2, "14ca1a92260aad0e"},
     Golden{"paper/polygonal_office.yaml", 3, "94eed2f6a4120f45"},
-    Golden{"paper/psr2_delivery.yaml", 1, "c4d2f774f02054d3"},
-    Golden{"paper/psr2_delivery.yaml", 2, "743c163198d67d25"},
-    Golden{"paper/psr2_delivery.yaml", 3, "9afa3c853a4fc45a"}));
+    Golden{"paper/psr2_delivery.yaml", 1, "8d71a241834a94e7"},
+    Golden{"paper/psr2_delivery.yaml", 2, "1a4884f58c0946e4"},
+    Golden{"paper/psr2_delivery.yaml", 3, "58d822efd84e1bee"}));
 // clang-format on
 
 class SimGolden : public ::testing::TestWithParam<Golden> {};
