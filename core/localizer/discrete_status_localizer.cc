@@ -168,8 +168,11 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   if (!blind) FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
   FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
-  scans_since_dynamic_ = step.status.dynamic ? 0 : std::min(scans_since_dynamic_ + 1, 1 << 30);
-  scans_since_re_registration_ = std::min(scans_since_re_registration_ + 1, 1 << 30);
+  // A blind scan is dynamic for the net only: no people are near for its sake (the hold-off
+  // after a crowd does not restart), and the laser was seen failing (a fault, as a match taken).
+  if (!blind)
+    scans_since_dynamic_ = step.status.dynamic ? 0 : std::min(scans_since_dynamic_ + 1, 1 << 30);
+  scans_since_fault_ = blind ? 0 : std::min(scans_since_fault_ + 1, 1 << 30);
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
   step.update = Marked(places_.risf_asf) ? SensorUpdate::kRisfAsf
@@ -264,7 +267,9 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
                 : Marked(places_.from_initial)  ? PositionSource::kInitial
                                                 : PositionSource::kUnknown;
   if (!params_.status_switching) step.source = PositionSource::kLocalizer;
-  published_ = step.source == PositionSource::kLocalizer;
+  // A blind scan keeps the last one's: the pose after a blackout is dead reckoning from a
+  // published position, as the re-registration expects.
+  if (!blind) published_ = step.source == PositionSource::kLocalizer;
   switch (step.source) {
     case PositionSource::kLocalizer:
       dead_reckoning_ = step.best;

@@ -70,14 +70,14 @@ std::optional<double> DiscreteStatusLocalizer::ReRegister(const LaserScan& scan,
       Distance(*match, from),
       Still(moved),
       CorruptionPercent(seen_from, at_from, fraction) > params_.thresholds.corruption_percent,
-      scans_since_re_registration_ <= r.fault_scans};
+      scans_since_fault_ <= r.fault_scans};
   if (!Supersedes(evidence, r)) {
     return std::nullopt;
   }
   CarrySamples(from, *match);
   filter_.ForgetRecentScores();  // the recent scores were of a cloud off the robot
   dead_reckoning_ = *match;
-  scans_since_re_registration_ = 0;
+  scans_since_fault_ = 0;
   return CorruptionPercent(seen_match, at_match, fraction);
 }
 

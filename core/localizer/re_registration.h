@@ -29,8 +29,9 @@ struct ReRegistrationParams {
   // by the motion in between, and taking such a match makes the estimate lag (in the heading
   // most, while the robot turns). While the odometry reports none (standing, a frozen encoder)
   // any offset counts; so it does when the scan counts as dynamic at the pose within
-  // `fault_scans` scans of a match taken, any match (a delayed scan lags by a near, steady offset
-  // that seldom gets a match taken; slipping wheels drift past min_offset again and again).
+  // `fault_scans` scans of a match taken, any match, or of a blind scan (a delayed scan lags by
+  // a near, steady offset that seldom gets a match taken; slipping wheels drift past min_offset
+  // again and again; after a blackout the update is skipped while the scan counts as dynamic).
   double min_offset = 0.25;  // m
   int fault_scans = 10;      // 0: the near match on a dynamic scan is never taken
   // Not within this many scans after the scene counted as dynamic (t4): right after a crowd the
@@ -53,7 +54,8 @@ std::optional<Pose2> WindowMatch(const GlobalScanMatcher& matcher, const std::ve
 // How the match relates to the estimate: the paper's reliability at both (%), the match's
 // distance from the estimate (m), whether the odometry reported no motion, whether the scan
 // counts as dynamic at the estimate (its corruption ratio above the threshold of t4), and whether
-// a match was taken within the last fault_scans scans (the odometry was just seen failing).
+// a match was taken or a scan was blind within the last fault_scans scans (the odometry or the
+// laser was just seen failing).
 struct MatchEvidence {
   double match_reliability = 0.0;
   double estimate_reliability = 0.0;

@@ -79,9 +79,11 @@ endforeach()
 # 0.51 m off while a third of the beams read through walls. And two of making way
 # (scenarios/README.md): without the step aside, psr2_delivery's seed 87 stood before the people
 # in the corridor from 22 s to the end; stepping out of the planner's free space, its seed 88
-# scraped a wall, turned unseen by the odometry and was lost.
+# scraped a wall, turned unseen by the odometry and was lost. And one of the blind scans' rules
+# (core/LOCALIZER.md): without them laser_blackout's seed 94 counted the scans after the blackout
+# as dynamic at its drifted pose, skipped their updates and was lost.
 foreach(entry IN ITEMS faults/beam_dropout:22 paper/kidnapped:102 paper/psr2_delivery:87
-                       paper/psr2_delivery:88)
+                       paper/psr2_delivery:88 faults/laser_blackout:94)
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 file)
   list(GET entry 1 seed)

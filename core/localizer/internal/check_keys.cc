@@ -126,7 +126,8 @@ std::vector<LocalizerKey> CheckKeys() {
        Between(0, 100000),
        {},
        "",
-       "within this many scans of a match taken, a dynamic scan takes a match at any offset",
+       "within this many scans of a match taken or a blind scan, a dynamic scan takes a match at "
+       "any offset",
        [](const P& p) -> double { return p.re_registration.fault_scans; },
        [](P& p, double v) { p.re_registration.fault_scans = static_cast<int>(v); }},
       {"re_registration_window_deg",

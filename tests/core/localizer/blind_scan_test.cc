@@ -70,6 +70,45 @@ TEST_F(BlindScan, DeadReckoningIsPublishedThroughABlackoutAndTheLocalizerReturns
   EXPECT_GE(back, 0) << "P16 did not return within 10 scans";
 }
 
+// Tracks, then 40 blind scans while the odometry drifts (0.004 m sideways and 0.002 rad per scan:
+// the dead reckoning ends 0.16 m and 4.6 deg off), then scans again. Returns the first scan after
+// the blackout that publishes the localizer's pose (P16; -1: none within 20) and whether any
+// scan declared the position unknown (P17).
+int FirstP16AfterADriftingBlackout(bool re_registration, bool* lost) {
+  const OccupancyGrid room = AsymmetricRoom();
+  LocalizerParams p;
+  p.thresholds.variance_m2 = 0.5;
+  p.counts.local_samples = 200;
+  p.lost.lost_after_updates = 5;
+  p.re_registration.enabled = re_registration;
+  Pose2 truth{1.5, 2.0, 0.0}, odometry = truth;
+  LoadedPetriNet net = LoadLocalizationNet();
+  DiscreteStatusLocalizer loc(room, std::nullopt, std::move(net.net), std::move(net.initial), p, 3,
+                              truth);
+  *lost = false;
+  for (int i = 0; i < 71; ++i) {
+    const bool blind = i >= 11 && i < 51;
+    truth.x += 0.02;
+    odometry = odometry * Pose2{0.02, blind ? 0.004 : 0.0, blind ? 0.002 : 0.0};
+    LaserScan scan = ScanFrom(room, truth);
+    if (blind) scan.ranges.clear();
+    const LocalizerStep s = loc.Update(odometry, scan);
+    *lost = *lost || Marked(s, "P17");
+    if (i >= 51 && Marked(s, "P16")) return i - 51;
+  }
+  return -1;
+}
+
+TEST(BlindScans, AfterADriftingBlackoutThePoseIsFoundAgain) {
+  bool lost = true;
+  const int back = FirstP16AfterADriftingBlackout(true, &lost);
+  EXPECT_GE(back, 0) << "P16 did not return within 20 scans";
+  EXPECT_LE(back, 3);
+  EXPECT_FALSE(lost);
+  FirstP16AfterADriftingBlackout(false, &lost);
+  EXPECT_TRUE(lost) << "without the re-registration the drifted pose is lost";
+}
+
 TEST_F(BlindScan, EveryReadingInvalidIsBlindToo) {
   for (int i = 0; i < 11; ++i) Next(true);
   for (int i = 0; i < 20; ++i) {
