@@ -6,6 +6,7 @@ target_sources(dsloc_test_support INTERFACE
   FILES
     cli_run.h
     input_files.h
+    known_start_localizer.h
     localizer_steps.h
     pose_matchers.h
     range_error.h

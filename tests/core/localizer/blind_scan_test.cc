@@ -10,9 +10,9 @@
 #include <numbers>
 #include <string>
 
-#include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
 #include "core/raycast/ray_caster.h"
+#include "tests/support/known_start_localizer.h"
 #include "tests/support/localizer_steps.h"
 #include "tests/support/pose_matchers.h"
 #include "tests/support/test_rooms.h"
@@ -29,13 +29,9 @@ class BlindScan : public ::testing::Test {
  protected:
   BlindScan() : localizer_(Make()) {}
   DiscreteStatusLocalizer Make() {
-    LocalizerParams p;
-    p.thresholds.variance_m2 = 0.5;
-    p.counts.local_samples = 200;
+    LocalizerParams p = testing_steps::RoomTrackingParams();
     p.lost.lost_after_updates = 5;  // a blind scan counted as lost would respread fast
-    LoadedPetriNet net = LoadLocalizationNet();
-    return DiscreteStatusLocalizer(room_, std::nullopt, std::move(net.net), std::move(net.initial),
-                                   p, 3, truth_);
+    return testing_steps::KnownStartLocalizer(room_, p, 3, truth_);
   }
   // Drives 2 cm along x per scan; `scan` false: a scan of the same geometry without `ranges`.
   LocalizerStep Next(bool scan, bool nan_ranges = false) {
@@ -76,15 +72,11 @@ TEST_F(BlindScan, DeadReckoningIsPublishedThroughABlackoutAndTheLocalizerReturns
 // scan declared the position unknown (P17).
 int FirstP16AfterADriftingBlackout(bool re_registration, bool* lost) {
   const OccupancyGrid room = AsymmetricRoom();
-  LocalizerParams p;
-  p.thresholds.variance_m2 = 0.5;
-  p.counts.local_samples = 200;
+  LocalizerParams p = testing_steps::RoomTrackingParams();
   p.lost.lost_after_updates = 5;
   p.re_registration.enabled = re_registration;
   Pose2 truth{1.5, 2.0, 0.0}, odometry = truth;
-  LoadedPetriNet net = LoadLocalizationNet();
-  DiscreteStatusLocalizer loc(room, std::nullopt, std::move(net.net), std::move(net.initial), p, 3,
-                              truth);
+  DiscreteStatusLocalizer loc = testing_steps::KnownStartLocalizer(room, p, 3, truth);
   *lost = false;
   for (int i = 0; i < 71; ++i) {
     const bool blind = i >= 11 && i < 51;

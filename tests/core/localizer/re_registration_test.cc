@@ -12,8 +12,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "tests/support/known_start_localizer.h"
 #include "tests/support/localizer_steps.h"
 #include "tests/support/pose_matchers.h"
 #include "tests/support/test_rooms.h"
@@ -90,14 +90,10 @@ TEST(ReRegistration, StillIsNoReportedMotion) {
 // published pose (P16) and whether P16 was left after the start.
 double WorstPublishedError(double factor, bool re_registration, bool* left_p16) {
   const OccupancyGrid room = AsymmetricRoom();
-  LocalizerParams p;
-  p.thresholds.variance_m2 = 0.5;
-  p.counts.local_samples = 200;
+  LocalizerParams p = testing_steps::RoomTrackingParams();
   p.re_registration.enabled = re_registration;
   Pose2 truth{1.5, 2.0, 0.0}, odometry = truth;
-  LoadedPetriNet net = LoadLocalizationNet();
-  DiscreteStatusLocalizer loc(room, std::nullopt, std::move(net.net), std::move(net.initial), p, 11,
-                              truth);
+  DiscreteStatusLocalizer loc = testing_steps::KnownStartLocalizer(room, p, 11, truth);
   double worst = 0.0;
   *left_p16 = false;
   for (int i = 0; i < 50; ++i) {
