@@ -123,6 +123,8 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   // without one the (costly) transform is skipped.
   // Beyond the paper: a scan without a usable beam measures nothing (LOCALIZER.md, Blind scans).
   const bool blind = UsableBeams(scan) == 0;
+  blind_travel_ = blind ? blind_travel_ + moved.Translation().Norm() : 0.0;
+  const bool pause = blind && blind_travel_ <= params_.re_registration.max_blind_m;
   Observation full{scan, FanOf(scan), {}};
   if (features_) full.lines = ExtractScanLines(scan, params_.hough);
   const double res_deg = std::abs(scan.angle_increment) * 180.0 / std::numbers::pi;
@@ -168,11 +170,11 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
   if (!blind) FireSituation(net_event::kPoly, net_event::kNpoly, step.status.polygonal);
   FireSituation(net_event::kDynamic, net_event::kStatic, step.status.dynamic);
   net_.Settle();
-  // A blind scan is dynamic for the net only: no people are near for its sake (the hold-off
-  // after a crowd does not restart), and the laser was seen failing (a fault, as a match taken).
-  if (!blind)
+  // A pause (a short blackout) is dynamic for the net only: no people are near for its sake (the
+  // hold-off after a crowd does not restart), and the laser was seen failing (a fault).
+  if (!pause)
     scans_since_dynamic_ = step.status.dynamic ? 0 : std::min(scans_since_dynamic_ + 1, 1 << 30);
-  scans_since_fault_ = blind ? 0 : std::min(scans_since_fault_ + 1, 1 << 30);
+  scans_since_fault_ = pause ? 0 : std::min(scans_since_fault_ + 1, 1 << 30);
 
   // Sensor update chosen by set 5: P9 RISF+ASF, P10 RISF, P11 prediction only.
   step.update = Marked(places_.risf_asf) ? SensorUpdate::kRisfAsf
@@ -267,9 +269,9 @@ LocalizerStep DiscreteStatusLocalizer::Update(const Pose2& odometry, const Laser
                 : Marked(places_.from_initial)  ? PositionSource::kInitial
                                                 : PositionSource::kUnknown;
   if (!params_.status_switching) step.source = PositionSource::kLocalizer;
-  // A blind scan keeps the last one's: the pose after a blackout is dead reckoning from a
-  // published position, as the re-registration expects.
-  if (!blind) published_ = step.source == PositionSource::kLocalizer;
+  // A pause keeps the last scan's: the pose after it is dead reckoning from a published
+  // position, as the re-registration expects.
+  if (!pause) published_ = step.source == PositionSource::kLocalizer;
   switch (step.source) {
     case PositionSource::kLocalizer:
       dead_reckoning_ = step.best;

@@ -119,7 +119,8 @@ class DiscreteStatusLocalizer {
   std::optional<Pose2> dead_reckoning_;  // map frame, from the last known position + odometry
   bool published_ = false;  // the last scan with beams published the localizer's pose (P16)
   int scans_since_dynamic_ = 1 << 30;  // scans since the scene last counted as dynamic (t4)
-  int scans_since_fault_ = 1 << 30;    // scans since a re-registration was taken or a blind scan
+  int scans_since_fault_ = 1 << 30;    // scans since a re-registration was taken or a pause
+  double blind_travel_ = 0.0;          // m of odometry since the first of the blind scans in a row
   bool spread_pending_ = false;        // a global start whose first update draws from the scan
   std::optional<Pose2> updated_at_odometry_;  // odometry at the last filter update
   int scans_since_update_ = 0;

@@ -16,6 +16,7 @@ void ValidateReRegistrationParams(const ReRegistrationParams& p) {
   RequireIntegerIn(p.after_dynamic_scans, 0, 100000, "re_registration after_dynamic_scans");
   RequireIntegerIn(p.fault_scans, 0, 100000, "re_registration fault_scans");
   RequireNumberIn(p.window_theta, 0.0, 1.0, "re_registration window_theta");
+  RequireNumberIn(p.max_blind_m, 0.0, 1000.0, "re_registration max_blind_m");
 }
 
 bool Still(const Pose2& moved) {

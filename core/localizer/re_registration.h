@@ -38,6 +38,11 @@ struct ReRegistrationParams {
   // people still near explain the disagreement, not the odometry.
   int after_dynamic_scans = 20;
   double window_theta = 8.0 * std::numbers::pi / 180.0;  // rad
+  // A blackout (blind scans) counts as a pause of the evidence, after which the dead-reckoning
+  // pose is matched again as after a published scan, only while the odometry reported at most
+  // this much travel since the first blind scan: the window's 0.6 m at a drift of 10 % of the
+  // distance. After a longer one the pose is left to the lost detector and the global search.
+  double max_blind_m = 6.0;  // m; 0: blind scans never count so
 };
 
 // Throws std::invalid_argument naming the key for non-finite or out-of-range values.

@@ -70,11 +70,12 @@ TEST_F(BlindScan, DeadReckoningIsPublishedThroughABlackoutAndTheLocalizerReturns
 // the dead reckoning ends 0.16 m and 4.6 deg off), then scans again. Returns the first scan after
 // the blackout that publishes the localizer's pose (P16; -1: none within 20) and whether any
 // scan declared the position unknown (P17).
-int FirstP16AfterADriftingBlackout(bool re_registration, bool* lost) {
+int FirstP16AfterADriftingBlackout(bool re_registration, double max_blind_m, bool* lost) {
   const OccupancyGrid room = AsymmetricRoom();
   LocalizerParams p = testing_steps::RoomTrackingParams();
   p.lost.lost_after_updates = 5;
   p.re_registration.enabled = re_registration;
+  p.re_registration.max_blind_m = max_blind_m;
   Pose2 truth{1.5, 2.0, 0.0}, odometry = truth;
   DiscreteStatusLocalizer loc = testing_steps::KnownStartLocalizer(room, p, 3, truth);
   *lost = false;
@@ -93,12 +94,19 @@ int FirstP16AfterADriftingBlackout(bool re_registration, bool* lost) {
 
 TEST(BlindScans, AfterADriftingBlackoutThePoseIsFoundAgain) {
   bool lost = true;
-  const int back = FirstP16AfterADriftingBlackout(true, &lost);
+  const int back = FirstP16AfterADriftingBlackout(true, 6.0, &lost);
   EXPECT_GE(back, 0) << "P16 did not return within 20 scans";
   EXPECT_LE(back, 3);
   EXPECT_FALSE(lost);
-  FirstP16AfterADriftingBlackout(false, &lost);
+  FirstP16AfterADriftingBlackout(false, 6.0, &lost);
   EXPECT_TRUE(lost) << "without the re-registration the drifted pose is lost";
+}
+
+TEST(BlindScans, AfterALongerBlackoutThanMaxBlindTheLostDetectorDecides) {
+  // 0.8 m driven blind: past a 0.5 m bound the pose after it is not matched again.
+  bool lost = false;
+  FirstP16AfterADriftingBlackout(true, 0.5, &lost);
+  EXPECT_TRUE(lost);
 }
 
 TEST_F(BlindScan, EveryReadingInvalidIsBlindToo) {
