@@ -18,11 +18,6 @@ constexpr double kYieldFor = 3.0;    // s
 constexpr double kYieldSpeed = 0.3;  // m/s
 constexpr double kYieldProbe = 0.1;  // m: stop when this far on leaves the planner's free space
 
-// Metres free in `direction` (rad in base_link), a corridor of the robot's width.
-double FreeToward(const LaserScan& scan, const Pose2& laser, double direction, double radius) {
-  return FreeDistanceAhead(scan, Pose2{0.0, 0.0, -direction} * laser, radius, 0.0);
-}
-
 // Speed factor for `free` metres ahead: full beyond 0.65 m, stop at 0.05 m.
 double SlowDown(double free) { return std::clamp((free - 0.05) / 0.6, 0.0, 1.0); }
 
@@ -49,6 +44,11 @@ std::optional<Vec2> BehaviourController::goal() const {
   return spec_.goals[goal_index_];
 }
 
+void BehaviourController::ForgetYield() {
+  blocked_since_.reset();
+  yield_until_ = -1e9;
+}
+
 Twist BehaviourController::StepAside(const LaserScan& scan, const Pose2& laser,
                                      const Pose2& pose) const {
   // Not out of the planner's free space: a robot turning back to its path beside a wall would
@@ -56,7 +56,7 @@ Twist BehaviourController::StepAside(const LaserScan& scan, const Pose2& laser,
   const double world = pose.theta + yield_direction_;
   const Vec2 ahead = pose.Translation() + kYieldProbe * Vec2{std::cos(world), std::sin(world)};
   if (!planner_.Traversable(ahead)) return {};
-  const double scale = SlowDown(FreeToward(scan, laser, yield_direction_, robot_radius_));
+  const double scale = SlowDown(FreeDistanceToward(scan, laser, yield_direction_, robot_radius_));
   const double v = std::min(kYieldSpeed, follower_.max_speed) * scale;
   return {v * std::cos(yield_direction_), v * std::sin(yield_direction_), 0.0};
 }
@@ -65,8 +65,7 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
                                    const Pose2& laser, double now) {
   if (step.behaviour == Behaviour::kRandomMotion || !step.position) {
     path_.clear();
-    blocked_since_.reset();
-    yield_until_ = -1e9;
+    ForgetYield();
     return explorer_.Command(scan, laser, now);
   }
   const std::optional<Vec2> g = goal();
@@ -81,8 +80,7 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
   const FollowCommand c = FollowPath(path_, pose, follower_);
   if (c.arrived) {
     path_.clear();
-    blocked_since_.reset();
-    yield_until_ = -1e9;
+    ForgetYield();
     ++goal_index_;
     ++goals_reached_;
     if (goal_index_ >= spec_.goals.size()) {
@@ -98,7 +96,7 @@ Twist BehaviourController::Command(const LocalizerStep& step, const LaserScan& s
   const double direction = std::atan2(t.vy, t.vx);
   // The corridor is exactly the robot's width (no margin), so a door the planner fits the robot
   // through does not read as blocked; the planner keeps the clearance from walls.
-  const double scale = SlowDown(FreeToward(scan, laser, direction, robot_radius_));
+  const double scale = SlowDown(FreeDistanceToward(scan, laser, direction, robot_radius_));
   if (scale > 0.0) {
     blocked_since_.reset();
   } else if (!blocked_since_) {

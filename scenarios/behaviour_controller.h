@@ -31,6 +31,8 @@ class BehaviourController {
  private:
   // The command while making way: sideways in yield_direction_, slowing before what the scan sees.
   Twist StepAside(const LaserScan& scan, const Pose2& laser, const Pose2& pose) const;
+  // No longer stopped or stepping aside (a new goal, or no path tracking).
+  void ForgetYield();
 
   GridPlanner planner_;
   RandomExplorer explorer_;

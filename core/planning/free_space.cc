@@ -21,4 +21,9 @@ double FreeDistanceAhead(const LaserScan& scan, const Pose2& laser, double robot
   return free;
 }
 
+double FreeDistanceToward(const LaserScan& scan, const Pose2& laser, double direction,
+                          double robot_radius) {
+  return FreeDistanceAhead(scan, Pose2{0.0, 0.0, -direction} * laser, robot_radius, 0.0);
+}
+
 }  // namespace dsloc

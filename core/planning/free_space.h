@@ -13,4 +13,8 @@ namespace dsloc {
 double FreeDistanceAhead(const LaserScan& scan, const Pose2& laser, double robot_radius,
                          double margin = 0.1);
 
+// The same towards `direction` (rad in base_link) in a corridor exactly the robot's width.
+double FreeDistanceToward(const LaserScan& scan, const Pose2& laser, double direction,
+                          double robot_radius);
+
 }  // namespace dsloc

@@ -7,20 +7,13 @@
 #include "core/planning/free_space.h"
 
 namespace dsloc {
-namespace {
-
-double FreeAlong(const LaserScan& scan, const Pose2& laser, double direction, double radius) {
-  return FreeDistanceAhead(scan, Pose2{0.0, 0.0, -direction} * laser, radius, 0.0);
-}
-
-}  // namespace
 
 std::optional<SideStep> ChooseSideStep(const LaserScan& scan, const Pose2& laser, double travel,
                                        double robot_radius, double min_free) {
   const double right = travel - 0.5 * std::numbers::pi;
   const double left = travel + 0.5 * std::numbers::pi;
-  const SideStep r{right, FreeAlong(scan, laser, right, robot_radius)};
-  const SideStep l{left, FreeAlong(scan, laser, left, robot_radius)};
+  const SideStep r{right, FreeDistanceToward(scan, laser, right, robot_radius)};
+  const SideStep l{left, FreeDistanceToward(scan, laser, left, robot_radius)};
   const SideStep best = l.free > r.free ? l : r;
   if (!(best.free > min_free)) return std::nullopt;
   return best;

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "core/filter/sample_variance.h"
-#include "core/io/petri_net_yaml.h"
 #include "core/localizer/discrete_status_localizer.h"
+#include "tests/support/known_start_localizer.h"
 #include "tests/support/localizer_steps.h"
 #include "tests/support/test_rooms.h"
 
@@ -21,20 +21,11 @@ using testing_rooms::ScanFrom;
 using testing_steps::Marked;
 
 LocalizerParams AugmentedParams() {
-  LocalizerParams p;
-  p.thresholds.variance_m2 = 0.5;
-  p.counts.local_samples = 200;
+  LocalizerParams p = testing_steps::RoomTrackingParams();
   p.augmented_alpha_slow = 0.01;
   p.augmented_alpha_fast = 0.2;
   p.resample_ess_fraction = 1.0;  // resample (and so draw random samples) at every update
   return p;
-}
-
-DiscreteStatusLocalizer Make(const OccupancyGrid& map, const LocalizerParams& p,
-                             std::optional<Pose2> start) {
-  LoadedPetriNet net = LoadLocalizationNet();
-  return DiscreteStatusLocalizer(map, std::nullopt, std::move(net.net), std::move(net.initial), p,
-                                 5, start);
 }
 
 // Tracking from a known start; from the 20th scan on every third beam has no return (the
@@ -45,7 +36,7 @@ TEST(RandomSamples, NoneJoinWhileTheEstimateTracksAndReturnsGoMissing) {
   Pose2 truth{1.5, 2.0, 0.0};
   LocalizerParams p = AugmentedParams();
   p.lost.lost_after_updates = 0;  // a third of the beams read through walls: not lost here
-  DiscreteStatusLocalizer localizer = Make(room, p, truth);
+  DiscreteStatusLocalizer localizer = testing_steps::KnownStartLocalizer(room, p, 5, truth);
   int tracking = 0;
   for (int i = 0; i < 80; ++i) {
     truth.x += 0.02;
